@@ -1,0 +1,38 @@
+# Rotors: two commands do everything on a fresh machine (see README.md).
+#   make book   build the HTML book into _build/html, every chapter executed
+#   make test   run the whole test suite
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+JB_FLAGS := --all -W -n --keep-going --builder html
+
+.PHONY: book test notebooks lab bench clean venv
+
+venv: $(STAMP)
+
+$(STAMP): requirements.txt pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements.txt
+	touch $(STAMP)
+
+book: $(STAMP)
+	$(BIN)/jupyter-book build . $(JB_FLAGS)
+	@echo "Open _build/html/index.html in a browser."
+
+test: $(STAMP)
+	$(BIN)/python -m pytest
+
+notebooks: $(STAMP)
+	mkdir -p notebooks
+	for f in chapters/*.md; do $(BIN)/jupytext --quiet --to ipynb -o notebooks/$$(basename $$f .md).ipynb $$f; done
+	@echo "Notebooks (without outputs) written to notebooks/."
+
+lab: $(STAMP)
+	$(BIN)/jupyter lab chapters
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/speed.py
+
+clean:
+	rm -rf _build notebooks .pytest_cache

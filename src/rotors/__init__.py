@@ -1,0 +1,18 @@
+"""rotors: the rotation library behind the Rotors course book.
+
+Modules, one idea each, in the order the book introduces them:
+
+- :mod:`rotors.planar`: unit complex numbers as rotors of the plane (chapter 1);
+- :mod:`rotors.rodrigues`: axis-angle rotation of 3-vectors by Rodrigues' formula (chapter 2);
+- :mod:`rotors.quaternion`: Hamilton quaternions as (..., 4) arrays, scalar first (chapters 3-5);
+- :mod:`rotors.symbolic`: :func:`~rotors.symbolic.is_identity`, the checker behind every theorem;
+- :mod:`rotors.plotting`: the book's figures.
+
+Conventions: scalar-first quaternions ``[s, x, y, z]``, Hamilton product (ij = k), active
+rotations v' = q v q^-1, right-handed axes, radians.
+"""
+
+from . import planar, quaternion, rodrigues
+
+__all__ = ["planar", "rodrigues", "quaternion"]
+__version__ = "0.1.0"

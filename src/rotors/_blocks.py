@@ -1,0 +1,68 @@
+"""Run one formula over a batch of any size: cache-sized blocks, or plain Python for one element.
+
+Each formula in the package is written once, as a function of components that uses only
+arithmetic (and ``.conjugate()``), so it runs unchanged on Python numbers and on numpy arrays:
+
+- for a batch of one, :func:`apply` calls it on Python floats or complex numbers, which costs a
+  microsecond where a numpy expression costs one per operation;
+- for a large batch, it calls it on consecutive row blocks that stay in cache, instead of
+  making one pass over memory per operation. The loop is over blocks of thousands of rows,
+  never over elements.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from . import _checks
+from ._checks import FloatArray
+
+#: Rows per block: 8192 rows of a few doubles, with the formula's temporaries, stay in a core's
+#: L2 cache (the benchmarks' best block size on the development machine).
+BLOCK_ROWS = 8192
+
+Formula = Callable[..., tuple]
+
+
+def broadcast_rows(arrays: tuple[FloatArray, ...], names: str) -> tuple[tuple[int, ...], list[FloatArray]]:
+    """Broadcast the leading axes of ``arrays`` together and flatten each to C-contiguous rows.
+
+    Returns the common leading shape and, for each array of shape (..., w), an (n, w) array
+    (a view of the input when it already has the full shape and is contiguous, else a copy).
+    """
+    shape = _checks.batch_shape(*(a.shape[:-1] for a in arrays), names=names)
+    rows = [
+        np.ascontiguousarray(np.broadcast_to(a, shape + a.shape[-1:])).reshape(-1, a.shape[-1])
+        for a in arrays
+    ]
+    return shape, rows
+
+
+def apply(formula: Formula, width: int, rows: list[FloatArray], dtype: type = np.float64) -> FloatArray:
+    """Return the (n, width) float array of ``formula`` applied row by row to ``rows``.
+
+    The columns of every row array, viewed as ``dtype`` (``np.complex128`` pairs up
+    neighbouring floats), are passed as positional arguments; ``formula`` returns the output
+    columns, ``width`` floats in all. Floating-point exceptions (a division by zero, an
+    overflow) are not raised here: they leave inf or NaN in the result, for the caller to
+    check and explain.
+    """
+    n = rows[0].shape[0]
+    if n == 1:
+        scalars = [x for r in rows for x in r[0].view(dtype).tolist()]
+        try:
+            result = formula(*scalars)
+        except (ZeroDivisionError, OverflowError):
+            result = [np.nan] * width
+        return np.array(result, dtype=dtype).view(np.float64).reshape(1, width)
+    out = np.empty((n, width))
+    columns_out = out.view(dtype)
+    with np.errstate(all="ignore"):
+        for start in range(0, n, BLOCK_ROWS):
+            block = slice(start, start + BLOCK_ROWS)
+            columns = [c for r in rows for c in r[block].view(dtype).T]
+            for j, column in enumerate(formula(*columns)):
+                columns_out[block, j] = column
+    return out

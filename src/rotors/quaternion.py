@@ -1,0 +1,352 @@
+r"""Hamilton quaternions as numpy arrays (chapters 3-10).
+
+A quaternion :math:`q = s + xi + yj + zk = [s, \mathbf{u}]` is a float array of shape (..., 4),
+**scalar first**: ``[s, x, y, z]``. Products follow Hamilton's rules
+:math:`i^2 = j^2 = k^2 = ijk = -1` (so :math:`ij = k`). A unit quaternion acts on a 3-vector
+:math:`\mathbf{v}` by the sandwich :math:`q\,[0, \mathbf{v}]\,q^{-1}`, an active rotation of
+:math:`\mathbf{v}` in right-handed axes; :math:`q` and :math:`-q` give the same rotation.
+
+Leading axes of all arguments broadcast element-wise. Functions that build a quaternion from
+another representation return the canonical sign: the first nonzero component, in the order
+s, x, y, z, is positive (so :math:`s \ge 0`). Inputs are never modified.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _blocks, _checks
+from ._checks import FloatArray
+
+__all__ = [
+    "mul", "conj", "norm", "normalize", "inverse", "pure", "rotate", "to_matrix",
+    "from_axis_angle", "to_axis_angle", "canonical",
+]
+
+
+def _product(a: complex, b: complex, c: complex, d: complex) -> tuple[complex, complex]:
+    # Cayley-Dickson: q = (s + xi) + (y + zi) j is a pair of complex numbers (a, b), and
+    # (a + b j)(c + d j) = (ac - b conj(d)) + (ad + b conj(c)) j, because j z = conj(z) j.
+    return a * c - b * d.conjugate(), a * d + b * c.conjugate()
+
+
+def mul(p: ArrayLike, q: ArrayLike) -> FloatArray:
+    r"""Return the Hamilton product :math:`pq`.
+
+    .. math::
+
+        [s_1, \mathbf{u}_1][s_2, \mathbf{u}_2] = [s_1 s_2 - \mathbf{u}_1\cdot\mathbf{u}_2,\;
+        s_1\mathbf{u}_2 + s_2\mathbf{u}_1 + \mathbf{u}_1\times\mathbf{u}_2]
+
+    The product is not commutative: :math:`pq \ne qp` in general.
+
+    Parameters
+    ----------
+    p, q : array_like, shape (..., 4)
+        Scalar-first quaternions; leading axes broadcast element-wise.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Raises
+    ------
+    ValueError
+        On NaN or inf, a trailing axis not of length 4, or leading shapes that do not broadcast.
+
+    Examples
+    --------
+    >>> from rotors import quaternion as qt
+    >>> i, j = [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]
+    >>> qt.mul(i, j)   # ij = k
+    array([0., 0., 0., 1.])
+    >>> qt.mul(j, i)   # ji = -k
+    array([ 0.,  0.,  0., -1.])
+    """
+    shape, rows = _blocks.broadcast_rows((_checks.quaternion(p, "p"), _checks.quaternion(q, "q")), "p and q")
+    return _blocks.apply(_product, 4, rows, np.complex128).reshape(shape + (4,))
+
+
+def conj(q: ArrayLike) -> FloatArray:
+    r"""Return the conjugate :math:`q^* = [s, -\mathbf{u}]`.
+
+    Examples
+    --------
+    >>> from rotors import quaternion as qt
+    >>> qt.conj([1.0, 2.0, 3.0, 4.0])
+    array([ 1., -2., -3., -4.])
+    """
+    arr = _checks.quaternion(q)
+    return np.concatenate([arr[..., :1], -arr[..., 1:]], axis=-1)
+
+
+def norm(q: ArrayLike) -> FloatArray:
+    r"""Return the norm :math:`|q| = \sqrt{s^2 + x^2 + y^2 + z^2}` (shape (...)).
+
+    Examples
+    --------
+    >>> from rotors import quaternion as qt
+    >>> float(qt.norm([1.0, 1.0, 1.0, 1.0]))
+    2.0
+    """
+    arr = _checks.quaternion(q)
+    return np.sqrt(np.einsum("...i,...i->...", arr, arr))[()]
+
+
+def normalize(q: ArrayLike) -> FloatArray:
+    r"""Return the unit quaternion :math:`q / |q|`.
+
+    Raises
+    ------
+    ValueError
+        On a zero quaternion (it has no direction), NaN or inf, or a wrong trailing shape.
+
+    Examples
+    --------
+    >>> from rotors import quaternion as qt
+    >>> qt.normalize([0.0, 0.0, 3.0, 4.0])
+    array([0. , 0. , 0.6, 0.8])
+    """
+    arr, norm2 = _checks.nonzero_quaternion(q)
+    return arr / np.sqrt(norm2)[..., None]
+
+
+def inverse(q: ArrayLike) -> FloatArray:
+    r"""Return the inverse :math:`q^{-1} = q^* / |q|^2`; for a unit quaternion it is :math:`q^*`.
+
+    Raises
+    ------
+    ValueError
+        On a zero quaternion, NaN or inf, or a wrong trailing shape.
+
+    Examples
+    --------
+    >>> from rotors import quaternion as qt
+    >>> qt.inverse([0.0, 0.0, 2.0, 0.0])
+    array([ 0. ,  0. , -0.5,  0. ])
+    """
+    arr, norm2 = _checks.nonzero_quaternion(q)
+    return conj(arr) / norm2[..., None]
+
+
+def pure(v: ArrayLike) -> FloatArray:
+    r"""Return the pure quaternion :math:`[0, \mathbf{v}]` of 3-vector(s) ``v``.
+
+    Examples
+    --------
+    >>> from rotors import quaternion as qt
+    >>> qt.pure([1.0, 2.0, 3.0])
+    array([0., 1., 2., 3.])
+    """
+    vec = _checks.vector(v)
+    return np.concatenate([np.zeros(vec.shape[:-1] + (1,)), vec], axis=-1)
+
+
+def _finite_or_raise(out: FloatArray, q: FloatArray) -> FloatArray:
+    """Return ``out`` if it is finite; else raise the ValueError that names the cause.
+
+    The formulas divide by |q|^2 without checking it first (a pass over the input saved), so
+    a zero quaternion shows up here as inf or NaN, and is then reported as what it is.
+    """
+    if not np.isfinite(out).all():
+        _checks.nonzero_quaternion(q)
+        raise ValueError("the result overflowed float64: the quaternion or vector is too large")
+    return out
+
+
+def _rotated(s: float, x: float, y: float, z: float, a: float, b: float, c: float) -> tuple:
+    # The sandwich q v q^-1 written out for any nonzero q = [s, u]:
+    # v' = v + f (s w + u x w), with w = u x v and f = 2 / |q|^2.
+    f = 2.0 / (s * s + x * x + y * y + z * z)
+    wx = y * c - z * b
+    wy = z * a - x * c
+    wz = x * b - y * a
+    return (a + f * (s * wx + y * wz - z * wy),
+            b + f * (s * wy + z * wx - x * wz),
+            c + f * (s * wz + x * wy - y * wx))
+
+
+def rotate(q: ArrayLike, v: ArrayLike) -> FloatArray:
+    r"""Rotate 3-vector(s) ``v`` by quaternion(s) ``q``: the vector part of :math:`q\,[0, \mathbf{v}]\,q^{-1}`.
+
+    ``q`` need not have unit length (any nonzero ``q`` is the rotation of ``q / |q|``).
+    Computed without forming products, as
+    :math:`\mathbf{v} + \tfrac{2}{|q|^2}\left(s\,\mathbf{w} + \mathbf{u}\times\mathbf{w}\right)`
+    with :math:`\mathbf{w} = \mathbf{u}\times\mathbf{v}`; a single ``q`` applied to many vectors
+    goes through its matrix.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4), nonzero
+    v : array_like, shape (..., 3)
+        Leading axes broadcast element-wise.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Raises
+    ------
+    ValueError
+        On a zero quaternion, NaN or inf, wrong trailing shapes, or leading shapes that do not
+        broadcast.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import quaternion as qt
+    >>> q = qt.from_axis_angle([0.0, 0.0, 1.0], np.pi / 2)
+    >>> np.round(qt.rotate(q, [1.0, 0.0, 0.0]), 12) + 0.0
+    array([0., 1., 0.])
+    """
+    arr = _checks.quaternion(q)
+    vec = _checks.vector(v)
+    if arr.size == 4 and vec.size > 3:
+        shape = _checks.batch_shape(arr.shape[:-1], vec.shape[:-1], names="q and v")
+        matrix = _blocks.apply(_matrix, 9, [arr.reshape(1, 4)]).reshape(3, 3)
+        _finite_or_raise(matrix, arr)
+        # (R v^T)^T, with the long axis last for BLAS: twice as fast as v @ R^T
+        return (matrix @ vec.reshape(-1, 3).T).T.reshape(shape + (3,))
+    shape, rows = _blocks.broadcast_rows((arr, vec), "q and v")
+    return _finite_or_raise(_blocks.apply(_rotated, 3, rows), arr).reshape(shape + (3,))
+
+
+def _matrix(s: float, x: float, y: float, z: float) -> tuple:
+    # Row-major entries of the matrix of q v q^-1, with f = 2 / |q|^2.
+    f = 2.0 / (s * s + x * x + y * y + z * z)
+    fx, fy, fz = f * x, f * y, f * z
+    xx, yy, zz = fx * x, fy * y, fz * z
+    xy, xz, yz = fx * y, fx * z, fy * z
+    sx, sy, sz = fx * s, fy * s, fz * s
+    return (1.0 - (yy + zz), xy - sz, xz + sy,
+            xy + sz, 1.0 - (xx + zz), yz - sx,
+            xz - sy, yz + sx, 1.0 - (xx + yy))
+
+
+def to_matrix(q: ArrayLike) -> FloatArray:
+    r"""Return the rotation matrix :math:`R` with :math:`R\mathbf{v} = q\,\mathbf{v}\,q^{-1}` (column vectors).
+
+    With :math:`f = 2/|q|^2` (so any nonzero ``q`` is accepted):
+
+    .. math::
+
+        R = \begin{pmatrix}
+            1 - f(y^2+z^2) & f(xy - sz) & f(xz + sy) \\
+            f(xy + sz) & 1 - f(x^2+z^2) & f(yz - sx) \\
+            f(xz - sy) & f(yz + sx) & 1 - f(x^2+y^2)
+        \end{pmatrix}
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        On a zero quaternion, NaN or inf, or a wrong trailing shape.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import quaternion as qt
+    >>> R = qt.to_matrix(qt.from_axis_angle([0.0, 0.0, 1.0], np.pi / 2))
+    >>> np.round(R, 12) + 0.0
+    array([[ 0., -1.,  0.],
+           [ 1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
+    """
+    arr = _checks.quaternion(q)
+    shape, rows = _blocks.broadcast_rows((arr,), "q")
+    return _finite_or_raise(_blocks.apply(_matrix, 9, rows), arr).reshape(shape + (3, 3))
+
+
+def canonical(q: ArrayLike) -> FloatArray:
+    r"""Return ``q`` or ``-q`` (the same rotation), whichever has its first nonzero component positive.
+
+    This makes :math:`s \ge 0`, and settles the tie at :math:`s = 0` (half-turns) by x, then y,
+    then z. The zero quaternion is returned unchanged.
+
+    Examples
+    --------
+    >>> from rotors import quaternion as qt
+    >>> qt.canonical([-0.5, 0.5, -0.5, 0.5])
+    array([ 0.5, -0.5,  0.5, -0.5])
+    >>> qt.canonical([0.0, 0.0, -1.0, 0.0])
+    array([0., 1., 0., 0.])
+    """
+    arr = _checks.quaternion(q)
+    first = np.take_along_axis(arr, np.argmax(arr != 0.0, axis=-1)[..., None], axis=-1)
+    return np.where(first < 0.0, -arr, arr)
+
+
+def from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
+    r"""Return the unit quaternion :math:`[\cos\tfrac{\theta}{2}, \mathbf{k}\sin\tfrac{\theta}{2}]` of a rotation by ``angle`` about ``axis``.
+
+    The half angle is what makes the sandwich :math:`q\,\mathbf{v}\,q^*` turn by the full
+    :math:`\theta`. The axis is normalised; the result has the canonical sign (:math:`s \ge 0`),
+    so angles beyond :math:`\pi` come back as the equal rotation the other way round.
+
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3), nonzero
+    angle : array_like, shape (...), radians, right-handed
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Raises
+    ------
+    ValueError
+        On a zero axis, NaN or inf, a wrong trailing shape, or shapes that do not broadcast.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import quaternion as qt
+    >>> np.round(qt.from_axis_angle([0.0, 0.0, 2.0], np.pi / 2), 6)
+    array([0.707107, 0.      , 0.      , 0.707107])
+    """
+    k = _checks.unit_axis(axis)
+    half = _checks.finite(angle, "angle")[..., None] / 2.0
+    shape = _checks.batch_shape(k.shape[:-1], half.shape[:-1], names="axis and angle")
+    scalar = np.broadcast_to(np.cos(half), shape + (1,))
+    return canonical(np.concatenate([scalar, k * np.sin(half)], axis=-1))
+
+
+def to_axis_angle(q: ArrayLike) -> tuple[FloatArray, FloatArray]:
+    r"""Return the unit axis and the angle in :math:`[0, \pi]` of the rotation of nonzero ``q``.
+
+    :math:`\theta = 2\operatorname{atan2}(|\mathbf{u}|, |s|)`, accurate to a few ulp for every
+    angle from the tiniest to :math:`\pi` (an arccos of :math:`s` would lose half the digits near
+    0). The axis is :math:`\pm\mathbf{u}/|\mathbf{u}|`, signed so that the angle is at most
+    :math:`\pi` (for a half-turn, by the canonical sign of :func:`canonical`); ``q`` and ``-q``
+    give the same answer. For the identity rotation (angle 0) the
+    axis is undefined and ``[1, 0, 0]`` is returned.
+
+    Returns
+    -------
+    (axis, angle) : ndarray of shape (..., 3) and ndarray of shape (...)
+
+    Raises
+    ------
+    ValueError
+        On a zero quaternion, NaN or inf, or a wrong trailing shape.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import quaternion as qt
+    >>> axis, angle = qt.to_axis_angle(qt.from_axis_angle([0.0, 3.0, 4.0], 2.0))
+    >>> axis, float(angle)
+    (array([0. , 0.6, 0.8]), 2.0)
+    """
+    arr, _ = _checks.nonzero_quaternion(q)
+    arr = canonical(arr)
+    u = arr[..., 1:]
+    length = np.sqrt(np.einsum("...i,...i->...", u, u))
+    angle = 2.0 * np.arctan2(length, arr[..., 0])
+    safe = np.where(length > 0.0, length, 1.0)
+    axis = np.where((length > 0.0)[..., None], u / safe[..., None], [1.0, 0.0, 0.0])
+    return axis, angle[()]

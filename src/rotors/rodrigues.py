@@ -1,0 +1,103 @@
+r"""Rotation of 3-vectors about an axis: Rodrigues' formula (chapter 2).
+
+For a unit axis :math:`\mathbf{k}` and an angle :math:`\theta` (radians, right-handed: counter-
+clockwise when :math:`\mathbf{k}` points at the viewer), split
+:math:`\mathbf{v} = \mathbf{v}_\parallel + \mathbf{v}_\perp` with
+:math:`\mathbf{v}_\parallel = \mathbf{k}(\mathbf{k}\cdot\mathbf{v})`. The parallel part stays, the
+perpendicular part turns in its plane, and together
+
+.. math::
+
+    \mathbf{v}_{\mathrm{rot}} = \mathbf{v}\cos\theta + (\mathbf{k}\times\mathbf{v})\sin\theta
+        + \mathbf{k}(\mathbf{k}\cdot\mathbf{v})(1-\cos\theta).
+
+Axes need not be given with unit length: they are normalised first. Leading axes of all
+arguments broadcast element-wise.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _checks
+
+__all__ = ["decompose", "rotate"]
+
+
+def decompose(v: ArrayLike, axis: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    r"""Split ``v`` into its parts parallel and perpendicular to ``axis``.
+
+    :math:`\mathbf{v}_\parallel = \mathbf{k}(\mathbf{k}\cdot\mathbf{v})` and
+    :math:`\mathbf{v}_\perp = \mathbf{v} - \mathbf{v}_\parallel`, with :math:`\mathbf{k}` the
+    unit vector along ``axis``.
+
+    Parameters
+    ----------
+    v : array_like, shape (..., 3)
+    axis : array_like, shape (..., 3), nonzero
+
+    Returns
+    -------
+    (parallel, perpendicular) : tuple of ndarray, shape (..., 3)
+
+    Raises
+    ------
+    ValueError
+        On a zero axis, NaN or inf, a trailing axis not of length 3, or shapes that do not
+        broadcast.
+
+    Examples
+    --------
+    >>> from rotors import rodrigues
+    >>> par, perp = rodrigues.decompose([1.0, 2.0, 3.0], [0.0, 0.0, 2.0])
+    >>> par, perp
+    (array([0., 0., 3.]), array([1., 2., 0.]))
+    """
+    vec = _checks.vector(v, "v")
+    k = _checks.unit_axis(axis)
+    _checks.batch_shape(vec.shape[:-1], k.shape[:-1], names="v and axis")
+    parallel = k * np.einsum("...i,...i->...", k, vec)[..., None]
+    return parallel, vec - parallel
+
+
+def rotate(v: ArrayLike, axis: ArrayLike, angle: ArrayLike) -> NDArray[np.float64]:
+    r"""Rotate ``v`` by ``angle`` about ``axis`` with Rodrigues' formula.
+
+    :math:`\mathbf{v}\cos\theta + (\mathbf{k}\times\mathbf{v})\sin\theta +
+    \mathbf{k}(\mathbf{k}\cdot\mathbf{v})(1-\cos\theta)`, where :math:`\mathbf{k}` is the unit
+    vector along ``axis``; positive angles turn counter-clockwise seen from the tip of the axis.
+
+    Parameters
+    ----------
+    v : array_like, shape (..., 3)
+    axis : array_like, shape (..., 3), nonzero
+    angle : array_like, shape (...), radians
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Raises
+    ------
+    ValueError
+        On a zero axis, NaN or inf, a trailing axis not of length 3, or shapes that do not
+        broadcast.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import rodrigues
+    >>> np.round(rodrigues.rotate([1.0, 0.0, 0.0], [0.0, 0.0, 1.0], np.pi / 2), 12) + 0.0
+    array([0., 1., 0.])
+    """
+    vec = _checks.vector(v, "v")
+    k = _checks.unit_axis(axis)
+    theta = _checks.finite(angle, "angle")
+    _checks.batch_shape(vec.shape[:-1], k.shape[:-1], theta.shape, names="v, axis and angle")
+    c = np.cos(theta)[..., None]
+    s = np.sin(theta)[..., None]
+    k_dot_v = np.einsum("...i,...i->...", k, vec)[..., None]
+    # 1 - cos(theta) = 2 sin^2(theta/2) keeps full relative precision for tiny angles
+    one_minus_c = 2.0 * np.sin(theta / 2.0)[..., None] ** 2
+    return vec * c + np.cross(k, vec) * s + k * (k_dot_v * one_minus_c)

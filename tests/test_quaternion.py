@@ -1,0 +1,237 @@
+"""rotors.quaternion against numpy-quaternion, scipy's Rotation and mpmath."""
+
+import mpmath
+import numpy as np
+import pytest
+import quaternion as npq
+from hypothesis import given
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
+from scipy.spatial.transform import Rotation
+
+from rotors import _blocks
+from rotors import quaternion as qt
+
+from . import oracles
+
+quats = arrays(np.float64, 4, elements=st.floats(-10, 10, allow_nan=False)).filter(
+    lambda q: np.linalg.norm(q) > 1e-3
+)
+vec3 = arrays(np.float64, 3, elements=st.floats(-10, 10, allow_nan=False))
+axes = vec3.filter(lambda a: np.linalg.norm(a) > 1e-3)
+rng = np.random.default_rng(2018)
+E = np.eye(4)
+ONE, I, J, K = E
+
+
+def scipy_rotation(q):
+    return Rotation.from_quat(q, scalar_first=True)
+
+
+# --- algebra ---------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "a, b, product",
+    [(I, I, -ONE), (J, J, -ONE), (K, K, -ONE), (I, J, K), (J, K, I), (K, I, J), (J, I, -K), (K, J, -I), (I, K, -J)],
+)
+def test_hamiltons_multiplication_table(a, b, product):
+    np.testing.assert_array_equal(qt.mul(a, b), product)
+
+
+def test_ijk_is_minus_one():
+    np.testing.assert_array_equal(qt.mul(qt.mul(I, J), K), -ONE)
+
+
+@pytest.mark.parametrize("n", [1, 2, 7, _blocks.BLOCK_ROWS - 1, _blocks.BLOCK_ROWS, _blocks.BLOCK_ROWS + 1, 20000])
+def test_mul_matches_numpy_quaternion_for_every_batch_size(n):
+    p, q = rng.normal(size=(n, 4)), rng.normal(size=(n, 4))
+    ref = npq.as_float_array(npq.as_quat_array(p) * npq.as_quat_array(q))
+    np.testing.assert_allclose(qt.mul(p, q), ref, rtol=1e-14, atol=1e-14)
+
+
+@given(quats, quats)
+def test_mul_matches_the_mpmath_table_to_rounding(p, q):
+    ref = oracles.hamilton(p, q)
+    scale = np.linalg.norm(p) * np.linalg.norm(q)
+    assert oracles.ulp_error(qt.mul(p, q), ref, scale) <= 8
+
+
+@given(quats, quats, quats)
+def test_mul_is_associative_and_norm_is_multiplicative(p, q, r):
+    scale = np.linalg.norm(p) * np.linalg.norm(q) * np.linalg.norm(r)
+    np.testing.assert_allclose(qt.mul(qt.mul(p, q), r), qt.mul(p, qt.mul(q, r)), atol=1e-13 * scale)
+    assert qt.norm(qt.mul(p, q)) == pytest.approx(qt.norm(p) * qt.norm(q), rel=1e-13)
+
+
+def test_mul_is_not_commutative():
+    assert not np.allclose(qt.mul(I, J), qt.mul(J, I))
+
+
+@given(quats)
+def test_conj_inverse_normalize(q):
+    np.testing.assert_allclose(qt.mul(q, qt.inverse(q)), ONE, atol=1e-14)
+    np.testing.assert_allclose(qt.mul(qt.inverse(q), q), ONE, atol=1e-14)
+    u = qt.normalize(q)
+    assert qt.norm(u) == pytest.approx(1.0, abs=4e-16)
+    np.testing.assert_allclose(qt.inverse(u), qt.conj(u), atol=1e-15)
+    np.testing.assert_allclose(qt.conj(qt.mul(q, u)), qt.mul(qt.conj(u), qt.conj(q)), atol=1e-13 * qt.norm(q))
+
+
+def test_pure():
+    np.testing.assert_array_equal(qt.pure([[1, 2, 3], [4, 5, 6]]), [[0, 1, 2, 3], [0, 4, 5, 6]])
+
+
+# --- rotation --------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("n", [1, 3, _blocks.BLOCK_ROWS + 1])
+def test_rotate_matches_scipy_paired(n):
+    q, v = rng.normal(size=(n, 4)), rng.normal(size=(n, 3))
+    np.testing.assert_allclose(qt.rotate(q, v), scipy_rotation(q).apply(v), atol=1e-13)
+
+
+def test_rotate_one_quaternion_many_vectors_matches_scipy():
+    q, v = rng.normal(size=4), rng.normal(size=(5, 7, 3))
+    out = qt.rotate(q, v)
+    assert out.shape == (5, 7, 3)
+    np.testing.assert_allclose(out, scipy_rotation(q).apply(v.reshape(-1, 3)).reshape(5, 7, 3), atol=1e-13)
+    np.testing.assert_allclose(out, qt.rotate(np.broadcast_to(q, (5, 7, 4)), v), atol=1e-14)
+
+
+@given(quats, vec3)
+def test_rotate_is_the_sandwich_within_4_ulp(q, v):
+    ref = oracles.sandwich(q, v)
+    scale = max(np.linalg.norm(v), 1e-300)
+    assert oracles.ulp_error(qt.rotate(q, v), ref, scale) <= 4
+
+
+@given(quats, vec3)
+def test_q_and_minus_q_are_the_same_rotation(q, v):
+    np.testing.assert_allclose(qt.rotate(q, v), qt.rotate(-q, v), atol=1e-13 * (1 + np.linalg.norm(v)))
+    np.testing.assert_allclose(qt.to_matrix(q), qt.to_matrix(-q), atol=1e-14)
+
+
+@given(quats, quats, vec3)
+def test_composition_order_p_after_q(p, q, v):
+    both = qt.rotate(qt.mul(p, q), v)
+    np.testing.assert_allclose(both, qt.rotate(p, qt.rotate(q, v)), atol=1e-12 * (1 + np.linalg.norm(v)))
+
+
+@pytest.mark.parametrize("n", [1, 5, _blocks.BLOCK_ROWS + 3])
+def test_to_matrix_matches_scipy_and_is_a_rotation(n):
+    q = rng.normal(size=(n, 4))
+    R = qt.to_matrix(q)
+    np.testing.assert_allclose(R, scipy_rotation(q).as_matrix(), atol=1e-14)
+    np.testing.assert_allclose(R @ np.swapaxes(R, -1, -2), np.broadcast_to(np.eye(3), R.shape), atol=1e-14)
+    np.testing.assert_allclose(np.linalg.det(R), 1.0, atol=1e-14)
+
+
+def test_to_matrix_acts_like_rotate():
+    q, v = rng.normal(size=(10, 4)), rng.normal(size=(10, 3))
+    np.testing.assert_allclose(np.einsum("nij,nj->ni", qt.to_matrix(q), v), qt.rotate(q, v), atol=1e-13)
+
+
+# --- axis and angle --------------------------------------------------------------------------
+
+
+@given(axes, st.floats(-3 * np.pi, 3 * np.pi, allow_nan=False))
+def test_from_axis_angle_matches_scipy_up_to_sign_and_is_canonical(axis, angle):
+    q = qt.from_axis_angle(axis, angle)
+    ref = scipy_rotation(np.r_[1.0, 0, 0, 0]) * Rotation.from_rotvec(axis / np.linalg.norm(axis) * angle)
+    ref_q = ref.as_quat(canonical=True, scalar_first=True)
+    assert q[0] >= 0.0
+    assert min(np.abs(q - ref_q).max(), np.abs(q + ref_q).max()) <= 1e-14
+    if q[0] > 1e-12:
+        np.testing.assert_allclose(q, ref_q, atol=1e-14)
+
+
+def test_canonical_sign_rules():
+    np.testing.assert_array_equal(qt.canonical([[-1, 2, 0, 0], [0, -1, 2, 0], [0, 0, 0, -3]]),
+                                  [[1, -2, 0, 0], [0, 1, -2, 0], [0, 0, 0, 3]])
+    np.testing.assert_array_equal(qt.canonical([0.0, 0, 0, 0]), [0, 0, 0, 0])
+
+
+@pytest.mark.parametrize("angle", [1e-12, 1e-9, 1e-6, 1e-3, 0.5, 2.0, np.pi - 1e-6, np.pi - 1e-12, np.pi])
+def test_to_axis_angle_is_exact_from_tiny_angles_to_half_turns(angle):
+    axis = np.array([2.0, -1.0, 0.5]) / np.linalg.norm([2.0, -1.0, 0.5])
+    q = qt.from_axis_angle(axis, angle)
+    got_axis, got_angle = qt.to_axis_angle(q)
+    s, u = mpmath.mpf(float(q[0])), [mpmath.mpf(float(c)) for c in q[1:]]
+    ref = 2 * mpmath.atan2(mpmath.sqrt(sum(c * c for c in u)), abs(s))  # the angle of the stored q
+    assert abs(got_angle - float(ref)) <= 2 * np.spacing(float(ref))
+    assert abs(got_angle - angle) <= 4 * np.spacing(angle)
+    np.testing.assert_allclose(got_axis, axis, atol=1e-15)
+
+
+@given(quats)
+def test_to_axis_angle_round_trip_and_q_minus_q(q):
+    axis, angle = qt.to_axis_angle(q)
+    assert 0.0 <= angle <= np.pi
+    axis2, angle2 = qt.to_axis_angle(-q)
+    assert angle2 == angle
+    np.testing.assert_array_equal(axis2, axis)
+    back = qt.from_axis_angle(axis, angle)
+    np.testing.assert_allclose(qt.to_matrix(back), qt.to_matrix(q), atol=1e-13)
+
+
+def test_identity_axis_is_x_by_convention():
+    axis, angle = qt.to_axis_angle([2.0, 0.0, 0.0, 0.0])
+    np.testing.assert_array_equal(axis, [1.0, 0.0, 0.0])
+    assert angle == 0.0
+
+
+# --- shapes, mutation, bad input -------------------------------------------------------------
+
+
+def test_broadcasting_is_elementwise_not_outer():
+    p = rng.normal(size=(3, 1, 4))
+    q = rng.normal(size=(1, 5, 4))
+    out = qt.mul(p, q)
+    assert out.shape == (3, 5, 4)
+    np.testing.assert_allclose(out[2, 4], qt.mul(p[2, 0], q[0, 4]), atol=1e-14)
+    assert qt.rotate(rng.normal(size=(6, 4)), rng.normal(size=(6, 3))).shape == (6, 3)
+    assert qt.from_axis_angle([0, 0, 1.0], np.zeros((2, 3))).shape == (2, 3, 4)
+    axis, angle = qt.to_axis_angle(np.ones((2, 3, 4)))
+    assert axis.shape == (2, 3, 3) and angle.shape == (2, 3)
+
+
+def test_inputs_are_never_modified():
+    p, q, v = rng.normal(size=(9000, 4)), rng.normal(size=(9000, 4)), rng.normal(size=(9000, 3))
+    copies = p.copy(), q.copy(), v.copy()
+    for f in (qt.conj, qt.norm, qt.normalize, qt.inverse, qt.to_matrix, qt.to_axis_angle, qt.canonical):
+        f(q)
+    qt.mul(p, q)
+    qt.rotate(q, v)
+    qt.rotate(q[0], v)
+    qt.pure(v)
+    qt.from_axis_angle(v, p[:, 0])
+    for before, after in zip(copies, (p, q, v)):
+        np.testing.assert_array_equal(before, after)
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda: qt.normalize([0, 0, 0, 0]), "zero quaternion"),
+        (lambda: qt.inverse([[1, 0, 0, 0], [0, 0, 0, 0]]), "zero quaternion"),
+        (lambda: qt.rotate([0, 0, 0, 0], [1, 2, 3]), "zero quaternion"),
+        (lambda: qt.rotate(np.zeros((2, 4)), np.ones((2, 3))), "zero quaternion"),
+        (lambda: qt.rotate([0, 0, 0, 0], np.ones((5, 3))), "zero quaternion"),
+        (lambda: qt.to_matrix([[1, 0, 0, 0]] * 3 + [[0, 0, 0, 0]]), "zero quaternion"),
+        (lambda: qt.to_axis_angle([0, 0, 0, 0]), "zero quaternion"),
+        (lambda: qt.mul([1, 0, 0], [1, 0, 0, 0]), r"p must have shape \(\.\.\., 4\)"),
+        (lambda: qt.mul([1, 0, 0, np.nan], [1, 0, 0, 0]), "NaN"),
+        (lambda: qt.mul(np.ones((2, 4)), np.ones((3, 4))), "do not broadcast"),
+        (lambda: qt.rotate([1, 0, 0, 0], [np.inf, 0, 0]), "NaN"),
+        (lambda: qt.rotate([1, 0, 0, 0], [1, 0]), r"shape \(\.\.\., 3\)"),
+        (lambda: qt.rotate(np.ones((2, 4)), np.ones((3, 3))), "do not broadcast"),
+        (lambda: qt.from_axis_angle([0, 0, 0], 1.0), "zero vector"),
+        (lambda: qt.from_axis_angle([0, 0, 1], np.nan), "NaN"),
+        (lambda: qt.conj(5.0), r"shape \(\.\.\., 4\)"),
+        (lambda: qt.rotate([1e200, 1e200, 0, 0], [1e200, 0, 1e200]), "overflow"),
+    ],
+)
+def test_bad_input_raises_value_error(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()
