@@ -7,6 +7,8 @@ only_build_toc_files: true
 exclude_patterns:
   - _build
   - .venv
+  - ".*"
+  - "**/.*"
   - "**.ipynb_checkpoints"
   - notebooks
   - README.md

@@ -25,8 +25,8 @@ def _complex_plane(ax: Axes, title: str) -> None:
     ax.axhline(0.0, color="0.8", lw=0.8, zorder=0)
     ax.axvline(0.0, color="0.8", lw=0.8, zorder=0)
     ax.set_aspect("equal")
-    ax.set_xlim(-1.45, 1.45)
-    ax.set_ylim(-1.35, 1.35)
+    ax.set_xlim(-1.75, 1.75)
+    ax.set_ylim(-1.4, 1.4)
     ax.set_xlabel("real part")
     ax.set_ylabel("imaginary part")
     ax.set_title(title)
@@ -69,10 +69,10 @@ def unit_circle(marked_degrees: ArrayLike = (0, 90, 180, 270), example_degrees: 
     ax.plot(points.real, points.imag, "o", color="C0", ms=7, zorder=3)
     for deg, z in zip(marks, np.atleast_1d(points)):
         re, im = np.round(z.real, 12) + 0.0, np.round(z.imag, 12) + 0.0
-        text = f"{deg:g}°: {re:g} {'+' if im >= 0 else '−'} {abs(im):g}i"
-        offset = 0.2 * z
-        ax.text(z.real + offset.real, z.imag + offset.imag, text,
-                ha="center", va="center", fontsize=9, color="C0")
+        text = f"{deg:g}°: {re:g} {'+' if im >= 0 else '−'} {abs(im):g}i".replace("-", "−")
+        ha = "left" if re > 0.5 else "right" if re < -0.5 else "center"
+        va = "bottom" if im > 0.5 else "top" if im < -0.5 else "center"
+        ax.text(1.08 * z.real, 1.08 * z.imag, text, ha=ha, va=va, fontsize=9, color="C0")
     theta = np.radians(example_degrees)
     z = complex(planar.rotor(theta))
     _arrow(ax, z, "C3", rf"$\cos\theta + i\sin\theta$, $\theta = {example_degrees:g}°$")

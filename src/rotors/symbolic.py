@@ -232,11 +232,11 @@ def _algebraically_zero(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> bo
     numerator = sp.expand(numerator)
     if numerator == 0:
         return True
-    poly = sp.Poly(numerator, *leading, *trailing) if numerator.free_symbols else None
-    if poly is None:
+    if not numerator.free_symbols:
         return _constant_is_zero(numerator)
-    gens = list(leading) + list(trailing) + [g for g in poly.gens if g not in set(leading) | set(trailing)]
-    gens = list(dict.fromkeys(gens))
+    # generators: the relations' leading variables first (so lex order picks C, i, k_x as the
+    # leading terms), then their other variables, then every other symbol or unknown function
+    gens = list(dict.fromkeys(leading + trailing + list(sp.Poly(numerator).gens)))
     _, remainder = sp.reduced(numerator, relations, *gens, order="lex")
     if remainder == 0:
         return True
@@ -245,14 +245,11 @@ def _algebraically_zero(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> bo
 
 
 def _constant_is_zero(value: sp.Expr) -> bool:
-    """Decide whether a coefficient (an expression in numbers only, or in unknown functions) is 0."""
-    if value == 0:
-        return True
-    if value.free_symbols:
-        return sp.simplify(value) == 0
-    if sp.nsimplify(sp.simplify(value)) == 0:
-        return True
-    return abs(sp.N(value, _DIGITS)) < _TOLERANCE
+    """Decide whether a coefficient of the normal form (a number such as sqrt(3)/2 - cos(pi/6)) is 0."""
+    value = sp.simplify(value)
+    if value.is_zero is not None:
+        return bool(value.is_zero)
+    return abs(sp.N(value, _DIGITS)) < _TOLERANCE  # sympy cannot tell: 60 digits decide
 
 
 # --- step 2: numerical evaluation ------------------------------------------------------------

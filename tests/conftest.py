@@ -1,0 +1,50 @@
+"""Shared fixtures: the book is built once per session, into a temporary folder."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@dataclass(frozen=True)
+class Book:
+    html: Path
+    log: str
+    returncode: int
+    seconds: float
+
+
+def toc_files() -> list[str]:
+    """Every document in _toc.yml, root first, as paths without suffix."""
+    toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
+    files = [toc["root"]]
+    for part in toc.get("parts", []):
+        files += [chapter["file"] for chapter in part["chapters"]]
+    files += [chapter["file"] for chapter in toc.get("chapters", [])]
+    return files
+
+
+def chapter_sources() -> list[Path]:
+    return [ROOT / f"{name}.md" for name in toc_files() if name.startswith("chapters/")]
+
+
+@pytest.fixture(scope="session")
+def book(tmp_path_factory: pytest.TempPathFactory) -> Book:
+    """Build the whole book once, as `make book` does, with every chapter executed."""
+    out = tmp_path_factory.mktemp("book")
+    jupyter_book = Path(sys.executable).with_name("jupyter-book")
+    cmd = [str(jupyter_book), "build", str(ROOT), "--path-output", str(out),
+           "--all", "-W", "-n", "--keep-going", "--builder", "html"]
+    start = time.perf_counter()
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    seconds = time.perf_counter() - start
+    print(f"\nbook built in {seconds:.1f} s")
+    return Book(out / "_build" / "html", proc.stdout + proc.stderr, proc.returncode, seconds)

@@ -1,0 +1,99 @@
+"""Build the book once (fixture `book`) and inspect the HTML."""
+
+from __future__ import annotations
+
+import re
+from html.parser import HTMLParser
+
+import pytest
+
+from .conftest import toc_files
+
+pytestmark = pytest.mark.book
+
+
+class Resources(HTMLParser):
+    """Collect what a page loads (scripts, stylesheets, images, frames) and its element ids."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.loads: list[str] = []
+        self.ids: set[str] = set()
+        self.classes: list[str] = []
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if "id" in a:
+            self.ids.add(a["id"])
+        if "class" in a and a["class"]:
+            self.classes.extend(a["class"].split())
+        if tag in ("script", "img", "iframe", "source", "audio", "video", "embed") and a.get("src"):
+            self.loads.append(a["src"])
+        if tag == "link" and a.get("href") and set((a.get("rel") or "").split()) & {
+            "stylesheet", "preload", "modulepreload", "icon", "prefetch", "manifest"
+        }:
+            self.loads.append(a["href"])
+
+
+def parse(path) -> Resources:
+    parser = Resources()
+    parser.feed(path.read_text(encoding="utf-8"))
+    return parser
+
+
+def is_remote(url: str) -> bool:
+    return bool(re.match(r"^(https?:)?//", url.strip()))
+
+
+def test_build_succeeds_with_zero_warnings(book):
+    assert book.returncode == 0, book.log[-5000:]
+    problems = [line for line in book.log.splitlines() if re.search(r"WARNING|ERROR|CRITICAL", line)]
+    assert problems == []
+
+
+def test_every_toc_page_exists(book):
+    for name in toc_files():
+        page = book.html / f"{name}.html"
+        assert page.is_file(), name
+    assert (book.html / "index.html").is_file()
+
+
+def test_no_page_loads_anything_remote(book):
+    pages = list(book.html.rglob("*.html"))
+    assert len(pages) >= len(toc_files())
+    for page in pages:
+        remote = [url for url in parse(page).loads if is_remote(url)]
+        assert remote == [], f"{page.name} loads {remote}"
+    for css in book.html.rglob("*.css"):
+        text = css.read_text(encoding="utf-8", errors="replace")
+        assert not re.search(r"(@import|url\()\s*['\"]?(https?:)?//", text), css.name
+
+
+def test_mathjax_is_served_from_the_book(book):
+    page = book.html / "chapters" / "01_plane.html"
+    scripts = [u for u in parse(page).loads if "mathjax" in u.lower()]
+    assert scripts, "no MathJax script on the chapter page"
+    for src in scripts:
+        assert not is_remote(src)
+        assert (page.parent / src.split("?")[0]).resolve().is_file(), src
+    fonts = list((book.html / "_static" / "mathjax").rglob("*.woff"))
+    assert fonts, "MathJax fonts are not bundled"
+
+
+def test_chapter_one_has_its_theorem_figures_and_hidden_solutions(book):
+    page = book.html / "chapters" / "01_plane.html"
+    html = page.read_text(encoding="utf-8")
+    res = parse(page)
+    assert "thm-rotor-product" in res.ids
+    assert "theorem" in res.classes
+    figures = [u for u in res.loads if u.endswith((".svg", ".png"))] + re.findall(r"<svg[^>]*>", html)
+    assert len(figures) >= 3, "expected the wrapped-angle, unit-circle and rotor-product figures"
+    assert "dropdown" in res.classes and "solution" in " ".join(res.classes)
+    assert "Traceback" not in html
+    assert not re.search(r'class="[^"]*\b(traceback|stderr)\b', html)
+
+
+def test_preface_credits_the_source_article_and_states_the_conventions(book):
+    html = (book.html / "intro.html").read_text(encoding="utf-8")
+    assert "CC Robotics" in html or "CC ROBOTICS" in html
+    assert "<table" in html and "Hamilton" in html

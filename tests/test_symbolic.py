@@ -1,0 +1,122 @@
+"""rotors.symbolic.is_identity: true identities are proved, false ones are rejected.
+
+Both of its gates are tested on their own as well, because each hides the other: a false
+identity is normally stopped by the numerical gate before the algebra ever sees it.
+"""
+
+import pytest
+import sympy as sp
+
+from rotors import symbolic
+from rotors.symbolic import _algebraically_zero, _numerically_equal, is_identity, quaternion, vector
+
+a, b, t = sp.symbols("a b theta", real=True)
+k, v, w = vector("k"), vector("v"), vector("w")
+
+
+def z(angle):
+    return sp.cos(angle) + sp.I * sp.sin(angle)
+
+
+def rodrigues(vec, axis, angle):
+    return vec * sp.cos(angle) + axis.cross(vec) * sp.sin(angle) + axis * axis.dot(vec) * (1 - sp.cos(angle))
+
+
+def sandwich(angle):
+    q = quaternion(sp.cos(angle), k * sp.sin(angle))
+    return q * quaternion(0, v) * quaternion(sp.cos(angle), -k * sp.sin(angle))
+
+
+TRUE = [
+    ("rotors add angles", z(a) * z(b), z(a + b), ()),
+    ("30 + 60 = 90 degrees", z(sp.pi / 6) * z(sp.pi / 3), z(sp.pi / 2), ()),
+    ("de Moivre, n = 5", z(a) ** 5, z(5 * a), ()),
+    ("inverse rotor is the conjugate", 1 / z(a), z(-a), ()),
+    ("Euler's formula", sp.exp(sp.I * a), z(a), ()),
+    ("double angle", sp.sin(2 * a), 2 * sp.sin(a) * sp.cos(a), ()),
+    ("half angle", sp.sin(a / 2) ** 2, (1 - sp.cos(a)) / 2, ()),
+    ("thirds", sp.cos(a), 4 * sp.cos(a / 3) ** 3 - 3 * sp.cos(a / 3), ()),
+    ("tangent", sp.tan(a) * sp.cos(a), sp.sin(a), ()),
+    ("polynomial times trig", a * sp.sin(2 * a), 2 * a * sp.sin(a) * sp.cos(a), ()),
+    ("nonlinear argument", sp.sin(a * b) ** 2 + sp.cos(a * b) ** 2, 1, ()),
+    ("ij = k", quaternion(0, sp.Matrix([1, 0, 0])) * quaternion(0, sp.Matrix([0, 1, 0])), quaternion(0, sp.Matrix([0, 0, 1])), ()),
+    ("pure product", quaternion(0, v) * quaternion(0, w), quaternion(-v.dot(w), v.cross(w)), ()),
+    ("unit length", k.dot(k), 1, (k,)),
+    ("Lagrange identity", v.cross(w).dot(v.cross(w)), v.dot(v) * w.dot(w) - v.dot(w) ** 2, ()),
+    ("Rodrigues keeps length", rodrigues(v, k, t).dot(rodrigues(v, k, t)), v.dot(v), (k,)),
+    ("sandwich is Rodrigues at twice the angle", sandwich(t / 2), quaternion(0, rodrigues(v, k, t)), (k,)),
+]
+
+FALSE = [
+    ("angle difference for sum", z(a) * z(b), z(a - b), ()),
+    ("wrong sign in the sum rule", sp.sin(a + b), sp.sin(a) * sp.cos(b) - sp.cos(a) * sp.sin(b), ()),
+    ("30 + 60 = 60", z(sp.pi / 6) * z(sp.pi / 3), z(sp.pi / 3), ()),
+    ("ji = k", quaternion(0, sp.Matrix([0, 1, 0])) * quaternion(0, sp.Matrix([1, 0, 0])), quaternion(0, sp.Matrix([0, 0, 1])), ()),
+    ("commuting quaternions", quaternion(0, v) * quaternion(0, w), quaternion(0, w) * quaternion(0, v), ()),
+    ("unit length without the constraint", k.dot(k), 1, ()),
+    ("sandwich without unit axis", sandwich(t / 2), quaternion(0, rodrigues(v, k, t)), ()),
+    ("theta in place of 2 theta", sandwich(t), quaternion(0, rodrigues(v, k, t)), (k,)),
+    ("sign of the cross term", sandwich(t / 2), quaternion(0, rodrigues(v, -k, t)), (k,)),
+    ("a tiny constant", a, a + sp.Rational(1, 10**30), ()),
+    ("half angle sign", sp.sin(a / 2) ** 2, (1 + sp.cos(a)) / 2, ()),
+]
+
+
+@pytest.mark.parametrize("name, lhs, rhs, unit", TRUE, ids=[c[0] for c in TRUE])
+def test_true_identities_are_proved(name, lhs, rhs, unit):
+    assert is_identity(lhs, rhs, unit=unit) is True
+
+
+@pytest.mark.parametrize("name, lhs, rhs, unit", FALSE, ids=[c[0] for c in FALSE])
+def test_false_identities_are_rejected(name, lhs, rhs, unit):
+    assert is_identity(lhs, rhs, unit=unit) is False
+
+
+def _pairs(lhs, rhs):
+    return list(zip(symbolic._as_matrix(lhs, "lhs"), symbolic._as_matrix(rhs, "rhs")))
+
+
+def _units(unit):
+    return [tuple(u) for u in unit]
+
+
+@pytest.mark.parametrize("name, lhs, rhs, unit", FALSE, ids=[c[0] for c in FALSE])
+def test_the_algebra_alone_rejects_false_identities(name, lhs, rhs, unit):
+    assert not all(_algebraically_zero(l - r, _units(unit)) for l, r in _pairs(lhs, rhs))
+
+
+@pytest.mark.parametrize("name, lhs, rhs, unit", FALSE, ids=[c[0] for c in FALSE])
+def test_the_numbers_alone_reject_false_identities(name, lhs, rhs, unit):
+    assert not _numerically_equal(_pairs(lhs, rhs), _units(unit))
+
+
+@pytest.mark.parametrize("name, lhs, rhs, unit", TRUE, ids=[c[0] for c in TRUE])
+def test_the_algebra_alone_proves_true_identities(name, lhs, rhs, unit):
+    assert all(_algebraically_zero(l - r, _units(unit)) for l, r in _pairs(lhs, rhs))
+
+
+def test_symbols_are_taken_real_even_when_not_declared_so():
+    x = sp.Symbol("x")
+    assert is_identity(sp.conjugate(z(x)) * z(x), 1)
+
+
+def test_unknown_functions_are_not_assumed_to_cancel_wrongly():
+    x = sp.Symbol("x", real=True)
+    assert is_identity(sp.exp(x) * sp.exp(-x), 1)
+    assert not is_identity(sp.exp(x), 1 + x)
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda: is_identity(sp.Matrix([a, b]), sp.Matrix([a, b, 0])), "different shapes"),
+        (lambda: is_identity(a, a, unit=[sp.Matrix([a, b])]), "3-component"),
+        (lambda: is_identity(a, a, unit=[sp.Matrix([a, a, b])]), "distinct"),
+        (lambda: is_identity(a, a, unit=[sp.Matrix([a, 1, b])]), "3-component"),
+        (lambda: is_identity(a, a, unit=[k, sp.Matrix([k[0], a, b])]), "more than one unit vector"),
+        (lambda: is_identity(object(), a), "not a sympy expression"),
+    ],
+)
+def test_bad_input_raises_value_error(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()
