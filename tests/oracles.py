@@ -12,10 +12,15 @@ import numpy as np
 mpmath.mp.dps = 50
 
 
+def mp(values) -> list:
+    """Convert floats to mpmath numbers, exactly."""
+    return [mpmath.mpf(float(c)) for c in values]
+
+
 def hamilton(p, q):
     """Hamilton product from the multiplication table i^2 = j^2 = k^2 = ijk = -1, in mpmath."""
-    s1, x1, y1, z1 = (mpmath.mpf(float(c)) for c in p)
-    s2, x2, y2, z2 = (mpmath.mpf(float(c)) for c in q)
+    s1, x1, y1, z1 = p if isinstance(p[0], mpmath.mpf) else mp(p)
+    s2, x2, y2, z2 = q if isinstance(q[0], mpmath.mpf) else mp(q)
     return [
         s1 * s2 - x1 * x2 - y1 * y2 - z1 * z2,
         s1 * x2 + x1 * s2 + y1 * z2 - z1 * y2,
@@ -26,30 +31,18 @@ def hamilton(p, q):
 
 def sandwich(q, v):
     """Vector part of q [0, v] q^-1 computed with two Hamilton products in mpmath."""
-    qm = [mpmath.mpf(float(c)) for c in q]
+    qm = mp(q)
     n2 = sum(c * c for c in qm)
     inv = [qm[0] / n2] + [-c / n2 for c in qm[1:]]
-    qv = hamilton_mp(qm, [mpmath.mpf(0)] + [mpmath.mpf(float(c)) for c in v])
-    return hamilton_mp(qv, inv)[1:]
-
-
-def hamilton_mp(p, q):
-    s1, x1, y1, z1 = p
-    s2, x2, y2, z2 = q
-    return [
-        s1 * s2 - x1 * x2 - y1 * y2 - z1 * z2,
-        s1 * x2 + x1 * s2 + y1 * z2 - z1 * y2,
-        s1 * y2 - x1 * z2 + y1 * s2 + z1 * x2,
-        s1 * z2 + x1 * y2 - y1 * x2 + z1 * s2,
-    ]
+    return hamilton(hamilton(qm, [mpmath.mpf(0)] + mp(v)), inv)[1:]
 
 
 def rodrigues(v, axis, angle):
     """Rodrigues' formula in mpmath, with the axis normalised at high precision."""
-    k = [mpmath.mpf(float(c)) for c in axis]
+    k = mp(axis)
     length = mpmath.sqrt(sum(c * c for c in k))
     k = [c / length for c in k]
-    vm = [mpmath.mpf(float(c)) for c in v]
+    vm = mp(v)
     t = mpmath.mpf(float(angle))
     c, s = mpmath.cos(t), mpmath.sin(t)
     kv = sum(a * b for a, b in zip(k, vm))

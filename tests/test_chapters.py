@@ -35,6 +35,7 @@ def test_chapter_layout(path):
     text = path.read_text(encoding="utf-8")
     assert text.startswith("---\njupytext:"), "a jupytext header comes first"
     body = text.split("---\n", 2)[2].lstrip()
+    body = re.sub(r"^```.*?^```", "", body, flags=re.M | re.S)  # headings only, not code comments
     label, title = [line for line in body.splitlines() if line.strip()][:2]
     assert re.fullmatch(r"\(ch-[a-z0-9-]+\)=", label), "the chapter opens with a (ch-...)= label"
     assert title.startswith("# ")

@@ -1,10 +1,12 @@
 """rotors.quaternion against numpy-quaternion, scipy's Rotation and mpmath."""
 
+import math
+
 import mpmath
 import numpy as np
 import pytest
 import quaternion as npq
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from scipy.spatial.transform import Rotation
@@ -100,9 +102,12 @@ def test_rotate_one_quaternion_many_vectors_matches_scipy():
 
 
 @given(quats, vec3)
+@example(q=np.array([1.0, 0.0, 1.0, 1.0]), v=np.full(3, 8.3e-170))  # tiny vectors do not underflow
+@example(q=np.array([1.0, 1e-9, 0.0, 0.0]), v=np.array([0.0, 1.0, 1.0]))  # a tiny angle
+@example(q=np.array([1e-12, 1.0, 1.0, 0.0]), v=np.array([1.0, 0.0, 2.0]))  # nearly a half-turn
 def test_rotate_is_the_sandwich_within_4_ulp(q, v):
     ref = oracles.sandwich(q, v)
-    scale = max(np.linalg.norm(v), 1e-300)
+    scale = math.hypot(*v)  # no underflow for tiny vectors, unlike np.linalg.norm
     assert oracles.ulp_error(qt.rotate(q, v), ref, scale) <= 4
 
 
