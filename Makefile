@@ -33,6 +33,7 @@ lab: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/speed.py
+	$(BIN)/python benchmarks/proofs.py
 
 clean:
 	rm -rf _build notebooks .pytest_cache

@@ -18,12 +18,19 @@ from scipy.spatial.transform import Rotation
 from rotors import quaternion as qt
 
 
-def best_time(func, repeat: int) -> float:
-    """Return the best per-call time of ``func`` in seconds over ``repeat`` runs."""
-    timer = timeit.Timer(func)
-    number, _ = timer.autorange()
-    number = max(1, number // 5)
-    return min(timer.repeat(repeat=repeat, number=number)) / number
+def best_times(ours, theirs, repeat: int) -> tuple[float, float]:
+    """Best per-call times of ``ours`` and ``theirs`` in seconds, timed alternately.
+
+    Alternating the two in every repeat exposes both to the same machine load, so the ratio
+    stays meaningful on a busy machine even when the absolute times drift.
+    """
+    timers = [timeit.Timer(ours), timeit.Timer(theirs)]
+    numbers = [max(1, t.autorange()[0] // 5) for t in timers]
+    best = [float("inf"), float("inf")]
+    for _ in range(repeat):
+        for i, (timer, number) in enumerate(zip(timers, numbers)):
+            best[i] = min(best[i], timer.timeit(number) / number)
+    return best[0], best[1]
 
 
 def cases(n: int, rng: np.random.Generator):
@@ -32,7 +39,6 @@ def cases(n: int, rng: np.random.Generator):
     p = rng.normal(size=(n, 4))
     v = rng.normal(size=(n, 3))
     q1, v1 = q[0], v[0]
-    matrices = Rotation.from_quat(q, scalar_first=True).as_matrix()
     pq, qq = npq.as_quat_array(p), npq.as_quat_array(q)
     yield ("rotate, paired", lambda: qt.rotate(q, v),
            lambda: Rotation.from_quat(q, scalar_first=True).apply(v), 0.5, "scipy")
@@ -47,21 +53,19 @@ def cases(n: int, rng: np.random.Generator):
            "numpy-quaternion (quaternion dtype, no conversion)")
     yield ("to_matrix", lambda: qt.to_matrix(q),
            lambda: Rotation.from_quat(q, scalar_first=True).as_matrix(), 1.0, "scipy")
-    del matrices
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("-n", type=int, default=1_000_000, help="batch size (default 10^6)")
-    parser.add_argument("--repeat", type=int, default=5, help="repeats, best taken (default 5)")
+    parser.add_argument("--repeat", type=int, default=7, help="repeats, best taken (default 7)")
     args = parser.parse_args()
     rng = np.random.default_rng(2018)
     print(f"batch n = {args.n:,}; best of {args.repeat}; ratio = rotors time / reference time")
     print(f"{'case':24} {'rotors':>11} {'reference':>11} {'ratio':>6} {'target':>7}  reference")
     worst = []
     for name, ours, theirs, target, ref in cases(args.n, rng):
-        t_ours = best_time(ours, args.repeat)
-        t_ref = best_time(theirs, args.repeat)
+        t_ours, t_ref = best_times(ours, theirs, args.repeat)
         ratio = t_ours / t_ref
         flag = "ok" if ratio <= target else "MISSED"
         worst.append(flag)

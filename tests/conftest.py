@@ -8,8 +8,17 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+import os
+
 import pytest
 import yaml
+from hypothesis import settings
+
+# No per-example deadline (a loaded 2-core machine must not turn slowness into failures); in CI
+# the examples are derandomized, so a run is reproducible and cannot fail by luck of the draw.
+settings.register_profile("dev", deadline=None)
+settings.register_profile("ci", deadline=None, derandomize=True, max_examples=200)
+settings.load_profile("ci" if os.environ.get("CI") else "dev")
 
 ROOT = Path(__file__).resolve().parents[1]
 
