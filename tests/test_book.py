@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 import re
+import shutil
+import subprocess
+import sys
 from html.parser import HTMLParser
+from pathlib import Path
 
 import pytest
 
-from .conftest import toc_files
+from .conftest import ROOT, toc_files
 
 pytestmark = pytest.mark.book
 
@@ -97,3 +101,22 @@ def test_preface_credits_the_source_article_and_states_the_conventions(book):
     html = (book.html / "intro.html").read_text(encoding="utf-8")
     assert "CC Robotics" in html or "CC ROBOTICS" in html
     assert "<table" in html and "Hamilton" in html
+
+
+@pytest.mark.parametrize(
+    "cell, evidence",
+    [("assert 1 == 2", "ExecutionError"), ("import warnings\nwarnings.warn('drift')", "stderr")],
+    ids=["failing cell", "warning on stderr"],
+)
+def test_the_configuration_fails_a_build_whose_cell_fails_or_warns(tmp_path, cell, evidence):
+    """The real _config.yml, on a one-chapter book whose only cell raises or warns."""
+    shutil.copy(ROOT / "_config.yml", tmp_path / "_config.yml")
+    (tmp_path / "_toc.yml").write_text("format: jb-book\nroot: intro\nchapters:\n  - file: chapter\n")
+    (tmp_path / "intro.md").write_text("# Intro\n")
+    header = (ROOT / "chapters" / "01_plane.md").read_text().split("---\n", 2)[1]
+    (tmp_path / "chapter.md").write_text(f"---\n{header}---\n\n# Chapter\n\n```{{code-cell}} ipython3\n{cell}\n```\n")
+    jupyter_book = str(Path(sys.executable).with_name("jupyter-book"))
+    proc = subprocess.run([jupyter_book, "build", str(tmp_path), "--all", "-W", "-n", "--keep-going"],
+                          capture_output=True, text=True)
+    assert proc.returncode != 0
+    assert evidence in proc.stdout + proc.stderr
