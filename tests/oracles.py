@@ -55,6 +55,12 @@ def to_float(values) -> np.ndarray:
 
 
 def ulp_error(computed, reference, scale) -> float:
-    """Largest error of ``computed`` in units of the last place of ``scale`` (the size of the answer)."""
+    """Largest error of ``computed`` in units of eps * ``scale``: a normwise error in ulps.
+
+    For a rotated vector the scale is |v|, so "4 ulp" means no component is off by more than
+    4 * 2**-52 * |v|, whatever its own size (a per-component ulp would be meaningless for a
+    component that cancels to nearly zero).
+    """
     err = max(abs(mpmath.mpf(float(c)) - r) for c, r in zip(computed, reference))
-    return float(err / np.spacing(float(scale)))
+    unit = max(np.finfo(np.float64).eps * float(scale), 2.0**-1074)  # subnormals: their fixed ulp
+    return float(err / mpmath.mpf(unit))

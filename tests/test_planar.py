@@ -82,9 +82,15 @@ def test_inputs_are_not_modified():
         (lambda: planar.angle([1, 0]), "no orientation"),
         (lambda: planar.angle(complex(np.nan, 1)), "NaN or infinity"),
         (lambda: planar.rotate([1, 1j, -1], [0.0, 1.0]), "do not broadcast"),
-        (lambda: planar.rotor("ten degrees"), "numeric"),
+        (lambda: planar.rotor("ten degrees"), "real numbers"),
+        (lambda: planar.rotor(1j), "real numbers"),
+        (lambda: planar.angle("1+1j"), "numbers"),
     ],
 )
 def test_bad_input_raises_value_error(call, message):
     with pytest.raises(ValueError, match=message):
         call()
+
+
+def test_negative_zero_imaginary_part_still_reads_pi():
+    assert planar.angle(complex(-1.0, -0.0)) == np.pi

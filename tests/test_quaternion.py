@@ -56,7 +56,7 @@ def test_mul_matches_numpy_quaternion_for_every_batch_size(n):
 def test_mul_matches_the_mpmath_table_to_rounding(p, q):
     ref = oracles.hamilton(p, q)
     scale = np.linalg.norm(p) * np.linalg.norm(q)
-    assert oracles.ulp_error(qt.mul(p, q), ref, scale) <= 8
+    assert oracles.ulp_error(qt.mul(p, q), ref, scale) <= 4
 
 
 @given(quats, quats, quats)
@@ -234,9 +234,55 @@ def test_inputs_are_never_modified():
         (lambda: qt.from_axis_angle([0, 0, 0], 1.0), "zero vector"),
         (lambda: qt.from_axis_angle([0, 0, 1], np.nan), "NaN"),
         (lambda: qt.conj(5.0), r"shape \(\.\.\., 4\)"),
-        (lambda: qt.rotate([1e200, 1e200, 0, 0], [1e200, 0, 1e200]), "overflow"),
+        (lambda: qt.rotate([0.92, 0, 0, 0.38], [1.7e308, 1.7e308, 0]), "overflow"),
+        (lambda: qt.rotate([[0.92, 0, 0, 0.38]] * 2, [[1.7e308, 1.7e308, 0]] * 2), "overflow"),
+        (lambda: qt.mul([1e200, 0, 0, 0], [1e200, 0, 0, 0]), "overflow"),
+        (lambda: qt.rotate([1, 0, 0, 0], ["1", "2", "3"]), "real numbers"),
     ],
 )
 def test_bad_input_raises_value_error(call, message):
     with pytest.raises(ValueError, match=message):
         call()
+
+
+# --- extreme magnitudes: a rotation does not depend on |q| -----------------------------------
+
+SCALES = [1e-300, 1e-200, 1e-160, 1e-20, 1e20, 1e160, 1e200, 1e300]
+
+
+@pytest.mark.parametrize("scale", SCALES)
+def test_scale_of_q_changes_no_rotation(scale):
+    q = np.array([0.3, -0.5, 0.7, 0.4])
+    v = rng.normal(size=(3, 3))
+    np.testing.assert_allclose(qt.rotate(scale * q, v), qt.rotate(q, v), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(qt.rotate(scale * q, v[0]), qt.rotate(q, v[0]), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(qt.to_matrix(scale * q), qt.to_matrix(q), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(qt.normalize(scale * q), qt.normalize(q), rtol=1e-15)
+    axis, angle = qt.to_axis_angle(scale * q)
+    ref_axis, ref_angle = qt.to_axis_angle(q)
+    np.testing.assert_allclose(axis, ref_axis, rtol=1e-15)
+    assert angle == pytest.approx(ref_angle, rel=1e-15)
+
+
+@pytest.mark.parametrize("scale", SCALES)
+def test_norm_and_inverse_do_not_overflow_or_underflow(scale):
+    q = scale * np.array([1.0, 1.0, 0.0, 0.0])
+    assert qt.norm(q) == pytest.approx(np.sqrt(2.0) * scale, rel=1e-15)
+    np.testing.assert_allclose(qt.inverse(q), np.array([1.0, -1.0, 0, 0]) / (2 * scale), rtol=1e-15)
+
+
+@pytest.mark.parametrize("scale", SCALES)
+def test_huge_and_tiny_axes_are_normalised(scale):
+    np.testing.assert_allclose(qt.from_axis_angle([scale, scale, 0.0], np.pi / 2),
+                               qt.from_axis_angle([1.0, 1.0, 0.0], np.pi / 2), rtol=1e-15)
+
+
+def test_tiny_angles_below_the_squaring_underflow():
+    axis, angle = qt.to_axis_angle([1.0, 0.0, 1e-170, 0.0])
+    assert angle == pytest.approx(2e-170, rel=1e-15)
+    np.testing.assert_array_equal(axis, [0.0, 1.0, 0.0])
+
+
+@given(axes, st.floats(-10, 10, allow_nan=False))
+def test_from_axis_angle_is_a_unit_quaternion(axis, angle):
+    assert qt.norm(qt.from_axis_angle(axis, angle)) == pytest.approx(1.0, abs=4e-16)

@@ -83,3 +83,17 @@ def test_inputs_are_not_modified():
 def test_bad_input_raises_value_error(call, message):
     with pytest.raises(ValueError, match=message):
         call()
+
+
+@pytest.mark.parametrize("scale", [1e-300, 1e-200, 1e200, 1e300])
+def test_axis_length_does_not_matter_even_at_extreme_scales(scale):
+    v = np.array([1.0, 2.0, 3.0])
+    np.testing.assert_allclose(rodrigues.rotate([0.0, 1.0, 0.0], [scale, 0.0, 0.0], np.pi / 2), [0, 0, 1], atol=1e-15)
+    par, perp = rodrigues.decompose(v, [0.0, 0.0, scale])
+    np.testing.assert_array_equal(par, [0, 0, 3])
+    np.testing.assert_array_equal(perp, [1, 2, 0])
+
+
+def test_string_angles_are_refused():
+    with pytest.raises(ValueError, match="real numbers"):
+        rodrigues.rotate([1.0, 0, 0], [0, 0, 1.0], "1")

@@ -3,6 +3,9 @@
 Every public function converts its array arguments with one of these helpers, so a
 wrong shape, a NaN or an infinity is reported as a :class:`ValueError` that names the
 argument, never turned into a silent wrong answer. The helpers never modify their input.
+
+Lengths are computed on rows scaled by a power of two (:func:`row_scaled`), which is exact, so
+that squaring neither overflows for components near 1e200 nor underflows near 1e-200.
 """
 
 from __future__ import annotations
@@ -11,14 +14,19 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
 
 
 def finite(x: ArrayLike, name: str, *, dtype: type = np.float64) -> NDArray:
-    """Return ``x`` as an array of ``dtype``, raising ValueError if any entry is NaN or inf."""
-    try:
-        arr = np.asarray(x, dtype=dtype)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"{name} must be numeric, got {x!r}") from exc
+    """Return ``x`` as an array of ``dtype``, raising ValueError if it is not numeric or not finite.
+
+    Strings are refused (numpy would parse them), and so are complex numbers where ``dtype`` is real.
+    """
+    raw = np.asarray(x)
+    is_complex = np.dtype(dtype).kind == "c"
+    if raw.dtype.kind not in ("biufc" if is_complex else "biuf"):
+        raise ValueError(f"{name} must be {'numbers' if is_complex else 'real numbers'}, got {x!r}")
+    arr = raw.astype(dtype, copy=False)
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} contains NaN or infinity")
     return arr
@@ -37,27 +45,44 @@ def quaternion(q: ArrayLike, name: str = "q") -> FloatArray:
     return trailing(q, 4, name)
 
 
-def nonzero_quaternion(q: ArrayLike, name: str = "q") -> tuple[FloatArray, FloatArray]:
-    """Return ``q`` as a (..., 4) array and its squared norm, raising ValueError on a zero quaternion."""
-    arr = quaternion(q, name)
-    norm2 = np.einsum("...i,...i->...", arr, arr)
-    if np.any(norm2 == 0.0):
-        raise ValueError(f"{name} has a zero quaternion, which is not invertible and is no rotation")
-    return arr, norm2
-
-
 def vector(v: ArrayLike, name: str = "v") -> FloatArray:
     """Return ``v`` as a finite (..., 3) float array."""
     return trailing(v, 3, name)
 
 
+def row_scaled(arr: FloatArray) -> tuple[FloatArray, IntArray]:
+    """Split each row (last axis) as ``mantissa * 2**exponent`` with max |mantissa| in [0.5, 1).
+
+    The scaling is exact, so the mantissa is the same direction; a zero row stays zero with
+    exponent 0.
+    """
+    _, exponent = np.frexp(np.max(np.abs(arr), axis=-1, initial=0.0))
+    return np.ldexp(arr, -exponent[..., None]), exponent
+
+
+def row_norm(arr: FloatArray) -> FloatArray:
+    """Return the Euclidean length of each row without overflow or underflow."""
+    mantissa, exponent = row_scaled(arr)
+    return np.ldexp(np.sqrt(np.einsum("...i,...i->...", mantissa, mantissa)), exponent)
+
+
+def nonzero_rows(arr: FloatArray, name: str, what: str) -> tuple[FloatArray, IntArray]:
+    """Return :func:`row_scaled` of ``arr``, raising ValueError if a row is zero."""
+    mantissa, exponent = row_scaled(arr)
+    if np.any(np.all(mantissa == 0.0, axis=-1)):
+        raise ValueError(f"{name} has a zero {what}")
+    return mantissa, exponent
+
+
+def nonzero_quaternion(q: ArrayLike, name: str = "q") -> tuple[FloatArray, IntArray]:
+    """Return a finite (..., 4) ``q`` as (mantissa, exponent) rows; ValueError on a zero quaternion."""
+    return nonzero_rows(quaternion(q, name), name, "quaternion, which is not invertible and is no rotation")
+
+
 def unit_axis(axis: ArrayLike, name: str = "axis") -> FloatArray:
     """Return ``axis`` scaled to unit length, raising ValueError on a zero axis."""
-    arr = vector(axis, name)
-    length = np.sqrt(np.einsum("...i,...i->...", arr, arr))
-    if np.any(length == 0.0):
-        raise ValueError(f"{name} has a zero vector, which defines no rotation axis")
-    return arr / length[..., None]
+    mantissa, _ = nonzero_rows(vector(axis, name), name, "vector, which defines no rotation axis")
+    return mantissa / np.sqrt(np.einsum("...i,...i->...", mantissa, mantissa))[..., None]
 
 
 def batch_shape(*shapes: tuple[int, ...], names: str) -> tuple[int, ...]:

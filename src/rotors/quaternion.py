@@ -53,7 +53,8 @@ def mul(p: ArrayLike, q: ArrayLike) -> FloatArray:
     Raises
     ------
     ValueError
-        On NaN or inf, a trailing axis not of length 4, or leading shapes that do not broadcast.
+        On NaN or inf, a trailing axis not of length 4, leading shapes that do not broadcast, or
+        a product too large for float64.
 
     Examples
     --------
@@ -65,7 +66,10 @@ def mul(p: ArrayLike, q: ArrayLike) -> FloatArray:
     array([ 0.,  0.,  0., -1.])
     """
     shape, rows = _blocks.broadcast_rows((_checks.quaternion(p, "p"), _checks.quaternion(q, "q")), "p and q")
-    return _blocks.apply(_product, 4, rows, np.complex128).reshape(shape + (4,))
+    out = _blocks.apply(_product, 4, rows, np.complex128)
+    if not np.isfinite(out).all():
+        raise ValueError("the product overflowed float64: p and q are too large")
+    return out.reshape(shape + (4,))
 
 
 def conj(q: ArrayLike) -> FloatArray:
@@ -82,7 +86,7 @@ def conj(q: ArrayLike) -> FloatArray:
 
 
 def norm(q: ArrayLike) -> FloatArray:
-    r"""Return the norm :math:`|q| = \sqrt{s^2 + x^2 + y^2 + z^2}` (shape (...)).
+    r"""Return the norm :math:`|q| = \sqrt{s^2 + x^2 + y^2 + z^2}` (shape (...)), without overflow.
 
     Examples
     --------
@@ -90,8 +94,7 @@ def norm(q: ArrayLike) -> FloatArray:
     >>> float(qt.norm([1.0, 1.0, 1.0, 1.0]))
     2.0
     """
-    arr = _checks.quaternion(q)
-    return np.sqrt(np.einsum("...i,...i->...", arr, arr))[()]
+    return _checks.row_norm(_checks.quaternion(q))[()]
 
 
 def normalize(q: ArrayLike) -> FloatArray:
@@ -108,8 +111,8 @@ def normalize(q: ArrayLike) -> FloatArray:
     >>> qt.normalize([0.0, 0.0, 3.0, 4.0])
     array([0. , 0. , 0.6, 0.8])
     """
-    arr, norm2 = _checks.nonzero_quaternion(q)
-    return arr / np.sqrt(norm2)[..., None]
+    mantissa, _ = _checks.nonzero_quaternion(q)
+    return mantissa / np.sqrt(np.einsum("...i,...i->...", mantissa, mantissa))[..., None]
 
 
 def inverse(q: ArrayLike) -> FloatArray:
@@ -126,8 +129,9 @@ def inverse(q: ArrayLike) -> FloatArray:
     >>> qt.inverse([0.0, 0.0, 2.0, 0.0])
     array([ 0. ,  0. , -0.5,  0. ])
     """
-    arr, norm2 = _checks.nonzero_quaternion(q)
-    return conj(arr) / norm2[..., None]
+    mantissa, exponent = _checks.nonzero_quaternion(q)
+    norm2 = np.einsum("...i,...i->...", mantissa, mantissa)
+    return np.ldexp(conj(mantissa) / norm2[..., None], -exponent[..., None])
 
 
 def pure(v: ArrayLike) -> FloatArray:
@@ -143,28 +147,49 @@ def pure(v: ArrayLike) -> FloatArray:
     return np.concatenate([np.zeros(vec.shape[:-1] + (1,)), vec], axis=-1)
 
 
-def _finite_or_raise(out: FloatArray, q: FloatArray) -> FloatArray:
-    """Return ``out`` if it is finite; else raise the ValueError that names the cause.
+#: The formulas run on q as given only while |q|^2 lies in this range; then no intermediate
+#: product of q with q or with v can overflow or underflow where the result would not.
+_SAFE_NORM2 = (2.0**-200, 2.0**200)
 
-    The formulas divide by |q|^2 without checking it first (a pass over the input saved), so
-    a zero quaternion shows up here as inf or NaN, and is then reported as what it is.
+
+def _guarded(norm2: float) -> float:
+    """Return ``norm2`` inside the safe range, else 0 or NaN: the caller's division then gives inf or NaN."""
+    return norm2 * ((norm2 > _SAFE_NORM2[0]) * (norm2 < _SAFE_NORM2[1]))
+
+
+def _evaluate(formula: _blocks.Formula, width: int, q: FloatArray, others: list[FloatArray]) -> FloatArray:
+    """Apply a formula that does not depend on the scale of ``q``, rescaling ``q`` only if it must.
+
+    The formulas divide by :func:`_guarded` :math:`|q|^2` instead of checking q first (a pass
+    over the input saved), so where |q| is zero, tiny or huge the result is not finite. Only then
+    is each row of ``q`` scaled by a power of two (exact: the same rotation) and the formula run
+    again; what is still not finite, a zero quaternion or a vector too large, is reported.
     """
+    out = _blocks.apply(formula, width, [q, *others])
+    if np.isfinite(out).all():
+        return out
+    mantissa, _ = _checks.nonzero_quaternion(q)
+    out = _blocks.apply(formula, width, [mantissa, *others])
     if not np.isfinite(out).all():
-        _checks.nonzero_quaternion(q)
-        raise ValueError("the result overflowed float64: the quaternion or vector is too large")
+        raise ValueError("the result overflowed float64: the vector is too large")
     return out
 
 
 def _rotated(s: float, x: float, y: float, z: float, a: float, b: float, c: float) -> tuple:
     # The sandwich q v q^-1 written out for any nonzero q = [s, u]:
-    # v' = v + f (s w + u x w), with w = u x v and f = 2 / |q|^2.
-    f = 2.0 / (s * s + x * x + y * y + z * z)
+    # v' = ((s^2 - u.u) v + 2 (u.v) u + 2 s (u x v)) / |q|^2, the form that rounds least.
+    ss = s * s
+    uu = x * x + y * y + z * z
+    norm2 = _guarded(ss + uu)
+    p = ss - uu
+    d = 2.0 * (x * a + y * b + z * c)
+    t = 2.0 * s
     wx = y * c - z * b
     wy = z * a - x * c
     wz = x * b - y * a
-    return (a + f * (s * wx + y * wz - z * wy),
-            b + f * (s * wy + z * wx - x * wz),
-            c + f * (s * wz + x * wy - y * wx))
+    return ((p * a + d * x + t * wx) / norm2,
+            (p * b + d * y + t * wy) / norm2,
+            (p * c + d * z + t * wz) / norm2)
 
 
 def rotate(q: ArrayLike, v: ArrayLike) -> FloatArray:
@@ -172,9 +197,9 @@ def rotate(q: ArrayLike, v: ArrayLike) -> FloatArray:
 
     ``q`` need not have unit length (any nonzero ``q`` is the rotation of ``q / |q|``).
     Computed without forming products, as
-    :math:`\mathbf{v} + \tfrac{2}{|q|^2}\left(s\,\mathbf{w} + \mathbf{u}\times\mathbf{w}\right)`
-    with :math:`\mathbf{w} = \mathbf{u}\times\mathbf{v}`; a single ``q`` applied to many vectors
-    goes through its matrix.
+    :math:`\big((s^2 - \mathbf{u}\cdot\mathbf{u})\,\mathbf{v} + 2(\mathbf{u}\cdot\mathbf{v})\,\mathbf{u}
+    + 2s\,\mathbf{u}\times\mathbf{v}\big)/|q|^2`, the form of the sandwich that rounds least;
+    a single ``q`` applied to many vectors goes through its matrix.
 
     Parameters
     ----------
@@ -204,17 +229,16 @@ def rotate(q: ArrayLike, v: ArrayLike) -> FloatArray:
     vec = _checks.vector(v)
     if arr.size == 4 and vec.size > 3:
         shape = _checks.batch_shape(arr.shape[:-1], vec.shape[:-1], names="q and v")
-        matrix = _blocks.apply(_matrix, 9, [arr.reshape(1, 4)]).reshape(3, 3)
-        _finite_or_raise(matrix, arr)
+        matrix = _evaluate(_matrix, 9, arr.reshape(1, 4), []).reshape(3, 3)
         # (R v^T)^T, with the long axis last for BLAS: twice as fast as v @ R^T
         return (matrix @ vec.reshape(-1, 3).T).T.reshape(shape + (3,))
     shape, rows = _blocks.broadcast_rows((arr, vec), "q and v")
-    return _finite_or_raise(_blocks.apply(_rotated, 3, rows), arr).reshape(shape + (3,))
+    return _evaluate(_rotated, 3, rows[0], rows[1:]).reshape(shape + (3,))
 
 
 def _matrix(s: float, x: float, y: float, z: float) -> tuple:
     # Row-major entries of the matrix of q v q^-1, with f = 2 / |q|^2.
-    f = 2.0 / (s * s + x * x + y * y + z * z)
+    f = 2.0 / _guarded(s * s + x * x + y * y + z * z)
     fx, fy, fz = f * x, f * y, f * z
     xx, yy, zz = fx * x, fy * y, fz * z
     xy, xz, yz = fx * y, fx * z, fy * z
@@ -258,7 +282,7 @@ def to_matrix(q: ArrayLike) -> FloatArray:
     """
     arr = _checks.quaternion(q)
     shape, rows = _blocks.broadcast_rows((arr,), "q")
-    return _finite_or_raise(_blocks.apply(_matrix, 9, rows), arr).reshape(shape + (3, 3))
+    return _evaluate(_matrix, 9, rows[0], []).reshape(shape + (3, 3))
 
 
 def canonical(q: ArrayLike) -> FloatArray:
@@ -342,10 +366,10 @@ def to_axis_angle(q: ArrayLike) -> tuple[FloatArray, FloatArray]:
     >>> axis, float(angle)
     (array([0. , 0.6, 0.8]), 2.0)
     """
-    arr, _ = _checks.nonzero_quaternion(q)
-    arr = canonical(arr)
+    mantissa, _ = _checks.nonzero_quaternion(q)
+    arr = canonical(mantissa)
     u = arr[..., 1:]
-    length = np.sqrt(np.einsum("...i,...i->...", u, u))
+    length = _checks.row_norm(u)  # no underflow for angles far below 1e-154
     angle = 2.0 * np.arctan2(length, arr[..., 0])
     safe = np.where(length > 0.0, length, 1.0)
     axis = np.where((length > 0.0)[..., None], u / safe[..., None], [1.0, 0.0, 0.0])
