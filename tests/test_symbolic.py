@@ -6,6 +6,7 @@ identity is normally stopped by the numerical gate before the algebra ever sees 
 
 import pytest
 import sympy as sp
+from sympy.algebras.quaternion import Quaternion
 
 from rotors import symbolic
 from rotors.symbolic import _algebraically_zero, _numerically_equal, is_identity, quaternion, vector
@@ -45,6 +46,13 @@ TRUE = [
     ("Lagrange identity", v.cross(w).dot(v.cross(w)), v.dot(v) * w.dot(w) - v.dot(w) ** 2, ()),
     ("Rodrigues keeps length", rodrigues(v, k, t).dot(rodrigues(v, k, t)), v.dot(v), (k,)),
     ("sandwich is Rodrigues at twice the angle", sandwich(t / 2), quaternion(0, rodrigues(v, k, t)), (k,)),
+    ("sympy's from_axis_angle normalises a unit axis to itself",
+     Quaternion.from_axis_angle(tuple(k), t) * quaternion(0, v) * Quaternion.from_axis_angle(tuple(k), t).conjugate(),
+     quaternion(0, rodrigues(v, k, t)), (k,)),
+    ("unit quaternion: q q* = 1", quaternion(a, v) * quaternion(a, -v), quaternion(1, sp.zeros(3, 1)), (sp.Matrix([a, *v]),)),
+    ("unit quaternion given as a Quaternion", Quaternion(a, *v) * Quaternion(a, *v).inverse(), Quaternion(1, 0, 0, 0), ()),
+    ("hyperbolic Pythagoras", sp.cosh(a) ** 2 - sp.sinh(a) ** 2, 1, ()),
+    ("constant trigonometry", a * (sp.sin(1) ** 2 + sp.cos(1) ** 2), a, ()),
 ]
 
 FALSE = [
@@ -58,8 +66,24 @@ FALSE = [
     ("theta in place of 2 theta", sandwich(t), quaternion(0, rodrigues(v, k, t)), (k,)),
     ("sign of the cross term", sandwich(t / 2), quaternion(0, rodrigues(v, -k, t)), (k,)),
     ("a tiny constant", a, a + sp.Rational(1, 10**30), ()),
+    ("unit quaternion needs its constraint", quaternion(a, v) * quaternion(a, -v), quaternion(1, sp.zeros(3, 1)), ()),
     ("half angle sign", sp.sin(a / 2) ** 2, (1 + sp.cos(a)) / 2, ()),
 ]
+
+
+# Differences below the 60-digit numeric tolerance: only the exact algebra can reject these.
+BEYOND_DIGITS = [
+    ("a constant below the numeric tolerance", a, a + sp.Rational(1, 10**45), ()),
+    ("arctangent of a huge number is not pi/2", sp.atan(10**150), sp.pi / 2, ()),
+    ("arctangent plus a symbol", a + sp.atan(10**150), a + sp.pi / 2, ()),
+    ("pi is not its 150-digit value", sp.pi, sp.N(sp.pi, 150), ()),
+]
+
+
+@pytest.mark.parametrize("name, lhs, rhs, unit", BEYOND_DIGITS, ids=[c[0] for c in BEYOND_DIGITS])
+def test_differences_beyond_60_digits_are_rejected_by_the_algebra(name, lhs, rhs, unit):
+    assert _numerically_equal(_pairs(lhs, rhs), _units(unit))  # the numbers cannot tell...
+    assert is_identity(lhs, rhs, unit=unit) is False  # ...so the exact step must
 
 
 @pytest.mark.parametrize("name, lhs, rhs, unit", TRUE, ids=[c[0] for c in TRUE])
@@ -110,9 +134,17 @@ def test_unknown_functions_are_not_assumed_to_cancel_wrongly():
     "call, message",
     [
         (lambda: is_identity(sp.Matrix([a, b]), sp.Matrix([a, b, 0])), "different shapes"),
-        (lambda: is_identity(a, a, unit=[sp.Matrix([a, b])]), "3-component"),
+        (lambda: is_identity(a, a, unit=[sp.Matrix([a])]), "distinct symbols"),
         (lambda: is_identity(a, a, unit=[sp.Matrix([a, a, b])]), "distinct"),
-        (lambda: is_identity(a, a, unit=[sp.Matrix([a, 1, b])]), "3-component"),
+        (lambda: is_identity(a, a, unit=[sp.Matrix([a, 1, b])]), "distinct symbols"),
+        (lambda: is_identity(sp.Piecewise((0, a < 5), (1, True)), 0), "condition"),
+        (lambda: is_identity(sp.Eq(a, b), sp.Eq(a, b)), "not a sympy expression"),
+        (lambda: is_identity([a, b], [a, b]), "not a sympy expression"),
+        (lambda: is_identity(sp.Function("f")(a) * (a + 1), sp.Function("f")(a) * a + sp.Function("f")(a)), "undefined functions"),
+        (lambda: is_identity(sp.zoo * a, 0), "undefined or infinite"),
+        (lambda: is_identity(sp.nan, 0), "undefined or infinite"),
+        (lambda: is_identity(sp.oo, sp.oo), "undefined or infinite"),
+        (lambda: is_identity(sp.sqrt(sp.Symbol("p", positive=True) ** 2), sp.Symbol("p", positive=True)), "assumptions"),
         (lambda: is_identity(a, a, unit=[k, sp.Matrix([k[0], a, b])]), "more than one unit vector"),
         (lambda: is_identity(object(), a), "not a sympy expression"),
     ],
@@ -120,3 +152,10 @@ def test_unknown_functions_are_not_assumed_to_cancel_wrongly():
 def test_bad_input_raises_value_error(call, message):
     with pytest.raises(ValueError, match=message):
         call()
+
+
+def test_a_unit_quaternion_can_be_named_as_the_constraint():
+    s0 = sp.Symbol("s", real=True)
+    q = Quaternion(s0, *v)
+    assert is_identity(q * q.conjugate(), Quaternion(1, 0, 0, 0), unit=[q])
+    assert not is_identity(q * q.conjugate(), Quaternion(1, 0, 0, 0))

@@ -1,23 +1,26 @@
 r"""Machine-checked identities: :func:`is_identity` decides the book's theorems.
 
 Every theorem in the book is followed by a cell that asserts it with :func:`is_identity`. The
-checker must never accept a false identity, so it decides in two independent ways and answers
-``True`` only when both agree:
+checker must never accept a false identity, so it answers ``True`` only when two independent
+tests agree, and a ``True`` always rests on exact algebra, never on sampling alone:
 
 1. **Exactly, by algebra.** Trigonometric functions of symbolic angles are expanded into sines
    and cosines of a few base angles, each ``cos`` and ``sin`` becomes a variable :math:`C, S`
    with :math:`C^2 + S^2 = 1`, the imaginary unit becomes a variable with :math:`i^2 = -1`, and
-   each unit vector :math:`(k_x, k_y, k_z)` gets :math:`k_x^2 + k_y^2 + k_z^2 = 1`. The difference
-   of the two sides (its numerator, over a common denominator) is then a polynomial, and it is
-   reduced modulo these relations. Their leading terms :math:`C^2, i^2, k_x^2` are pairwise
-   coprime, so the relations already form a Gröbner basis: the remainder is a normal form, and
-   it is zero exactly when the identity holds for all real values.
+   each unit vector :math:`(k_1, \dots, k_n)` gets :math:`k_1^2 + \dots + k_n^2 = 1` (which also
+   reduces square roots such as :math:`\sqrt{\mathbf{k}\cdot\mathbf{k}}` to 1). The numerator of
+   the difference of the two sides is then a polynomial, reduced modulo these relations. Their
+   leading terms :math:`C^2, i^2, k_1^2` are pairwise coprime, so the relations already form a
+   Gröbner basis: the remainder is a normal form, zero exactly when the difference vanishes for
+   all real values satisfying the constraints.
 2. **Numerically, at random points** that satisfy the constraints, evaluated with 60 digits by
-   mpmath: a false identity is almost surely caught here even if it slipped through step 1.
+   mpmath: an independent check that catches a false identity even if step 1 had a bug.
 
-Functions the algebra does not know (``exp`` of a real argument, ``sqrt`` of a symbol, ...) are
-treated as independent unknowns: a ``True`` is still a proof, a ``False`` may then be a missed
-true identity.
+The decision is complete for polynomials in the symbols, ``i``, and ``sin``/``cos``/``tan``/
+``exp(i·)`` of rational combinations of the angles. Other functions (``exp`` of a real
+argument, ``sqrt`` of a non-constant, ``Abs``, ...) are treated as independent unknowns: a
+``True`` is still a proof, while a ``False`` may then mean "not provable this way". A numerical
+constant that sympy cannot show to be zero counts as nonzero, for the same reason.
 """
 
 from __future__ import annotations
@@ -30,12 +33,16 @@ from math import lcm
 import mpmath
 import sympy as sp
 from sympy.algebras.quaternion import Quaternion
+from sympy.core.function import AppliedUndef
 
 __all__ = ["is_identity", "vector", "quaternion"]
 
 _DIGITS = 60
 _TOLERANCE = mpmath.mpf(10) ** -40
 _SAMPLES = 3
+#: Assumptions a symbol may carry: none, or "real". Others (positive, integer, ...) let sympy
+#: simplify while an expression is built, which "for all real values" would not allow.
+_ALLOWED_ASSUMPTIONS = (sp.Symbol("x").assumptions0, sp.Symbol("x", real=True).assumptions0)
 
 
 def vector(name: str) -> sp.Matrix:
@@ -65,24 +72,52 @@ def quaternion(scalar: sp.Expr, vec: sp.Matrix) -> Quaternion:
 
 
 def _as_matrix(side: object, name: str) -> sp.Matrix:
-    """Return one side of an identity as a sympy Matrix (a scalar becomes 1x1)."""
+    """Return one side of an identity as a sympy Matrix (a scalar becomes 1x1), or raise ValueError."""
     if isinstance(side, Quaternion):
-        return sp.Matrix([side.a, side.b, side.c, side.d])
-    if isinstance(side, sp.MatrixBase):
-        return sp.Matrix(side)
-    try:
-        return sp.Matrix([[sp.sympify(side)]])
-    except (sp.SympifyError, TypeError) as exc:
-        raise ValueError(f"{name} is not a sympy expression, matrix or quaternion: {side!r}") from exc
+        matrix = sp.Matrix([side.a, side.b, side.c, side.d])
+    elif isinstance(side, sp.MatrixBase):
+        matrix = sp.Matrix(side)
+    else:
+        try:
+            expr = sp.sympify(side, strict=True)
+        except (sp.SympifyError, TypeError) as exc:
+            raise ValueError(f"{name} is not a sympy expression, matrix or quaternion: {side!r}") from exc
+        if not isinstance(expr, sp.Expr):
+            raise ValueError(f"{name} is not a sympy expression, matrix or quaternion: {side!r}")
+        matrix = sp.Matrix([[expr]])
+    for entry in matrix:
+        _check_supported(entry, name)
+    return matrix
+
+
+def _check_supported(expr: sp.Expr, name: str) -> None:
+    """Raise ValueError for what "equal for all real values" cannot mean or the checker cannot read."""
+    if not isinstance(expr, sp.Expr):
+        raise ValueError(f"{name} has an entry that is not an expression: {expr!r}")
+    if expr.has(sp.nan, sp.oo, -sp.oo, sp.zoo):
+        raise ValueError(f"{name} contains an undefined or infinite value: {expr}")
+    if expr.has(sp.Piecewise) or expr.atoms(sp.core.relational.Relational, sp.logic.boolalg.BooleanFunction):
+        raise ValueError(f"{name} contains a condition (Piecewise or a relation), which is not supported")
+    unknown = expr.atoms(AppliedUndef)
+    if unknown:
+        raise ValueError(f"{name} contains undefined functions {sorted(map(str, unknown))}")
+    for sym in expr.free_symbols:
+        if sym.assumptions0 not in _ALLOWED_ASSUMPTIONS:
+            raise ValueError(f"symbol {sym} carries assumptions beyond 'real'; declare it real=True only")
 
 
 def _unit_components(vectors: Iterable[object]) -> list[tuple[sp.Symbol, ...]]:
-    """Return the symbols of each unit vector, checking that each is three distinct symbols."""
+    """Return the symbols of each unit vector (a column matrix or a Quaternion of distinct symbols)."""
     result = []
     for vec in vectors:
-        entries = tuple(vec) if isinstance(vec, sp.MatrixBase) else ()
-        if len(entries) != 3 or not all(isinstance(e, sp.Symbol) for e in entries) or len(set(entries)) != 3:
-            raise ValueError(f"unit vectors must be 3-component sympy matrices of distinct symbols, got {vec!r}")
+        if isinstance(vec, Quaternion):
+            entries = (vec.a, vec.b, vec.c, vec.d)
+        elif isinstance(vec, sp.MatrixBase):
+            entries = tuple(vec)
+        else:
+            entries = ()
+        if len(entries) < 2 or not all(isinstance(e, sp.Symbol) for e in entries) or len(set(entries)) != len(entries):
+            raise ValueError(f"unit vectors must be sympy matrices or quaternions of distinct symbols (3-component vectors, say), got {vec!r}")
         result.append(entries)
     seen = [s for comps in result for s in comps]
     if len(seen) != len(set(seen)):
@@ -90,27 +125,32 @@ def _unit_components(vectors: Iterable[object]) -> list[tuple[sp.Symbol, ...]]:
     return result
 
 
-def is_identity(lhs: object, rhs: object, *, unit: Iterable[sp.Matrix] = ()) -> bool:
+def is_identity(lhs: object, rhs: object, *, unit: Iterable[object] = ()) -> bool:
     r"""Decide whether ``lhs == rhs`` for all real values of their symbols.
 
     Parameters
     ----------
     lhs, rhs : sympy expression, Matrix or Quaternion
         Both sides, of the same kind and shape (a quaternion compares as its four components).
-        Every symbol is taken to range over the reals; ``sympy.I`` is the imaginary unit.
-    unit : iterable of sympy 3x1 matrices of symbols
-        Vectors constrained to unit length, :math:`k_x^2 + k_y^2 + k_z^2 = 1`.
+        Every symbol is taken to range over the reals (declare symbols ``real=True`` or with no
+        assumptions); ``sympy.I`` is the imaginary unit.
+    unit : iterable of sympy column matrices or Quaternions of symbols
+        Vectors constrained to unit length, :math:`k_x^2 + k_y^2 + k_z^2 = 1` for a 3-vector
+        (or the four components of a unit quaternion).
 
     Returns
     -------
     bool
-        ``True`` if the identity holds wherever both sides are defined, ``False`` if it fails
-        somewhere (or, for functions the algebra treats as unknowns, if it cannot be shown).
+        ``True`` if the identity holds wherever both sides are defined (an exact proof);
+        ``False`` if it fails somewhere, or if it involves functions the algebra treats as
+        unknowns and cannot be shown.
 
     Raises
     ------
     ValueError
-        If the sides have different shapes or a unit vector is not three distinct symbols.
+        If the sides have different shapes, are not sympy expressions, contain conditions,
+        undefined functions, infinities or NaN, symbols with assumptions other than real, or a
+        unit vector is not made of distinct symbols.
 
     Examples
     --------
@@ -142,18 +182,70 @@ def is_identity(lhs: object, rhs: object, *, unit: Iterable[sp.Matrix] = ()) -> 
 # --- step 1: exact decision ------------------------------------------------------------------
 
 
+class _Relations:
+    """Polynomial relations ``leading**2 + ... = 0`` in fresh or given variables, with their order."""
+
+    def __init__(self) -> None:
+        self.polys: list[sp.Expr] = []
+        self.leading: list[sp.Symbol] = []
+        self.trailing: list[sp.Symbol] = []
+
+    def add(self, leading: sp.Symbol, trailing: tuple[sp.Symbol, ...], poly: sp.Expr) -> None:
+        self.polys.append(poly)
+        self.leading.append(leading)
+        self.trailing.extend(trailing)
+
+    def unit(self, comps: tuple[sp.Symbol, ...]) -> None:
+        self.add(comps[0], comps[1:], sum(c**2 for c in comps) - 1)
+
+    def gens(self, expr: sp.Expr) -> list[sp.Expr]:
+        """Generators for lex order: leading variables first, so each relation's leading term is a square."""
+        others = list(sp.Poly(expr).gens) if expr.free_symbols else []
+        return list(dict.fromkeys(self.leading + self.trailing + others))
+
+    def remainder(self, expr: sp.Expr) -> sp.Expr:
+        if not self.polys or not expr.free_symbols:
+            return expr
+        _, rem = sp.reduced(expr, self.polys, *self.gens(expr), order="lex")
+        return rem
+
+
 def _to_sin_cos(expr: sp.Expr) -> sp.Expr:
-    """Rewrite tan, cot, sec, csc and exponentials of imaginary arguments with sin and cos."""
+    """Rewrite tan, cot, sec, csc with sin and cos, hyperbolic functions and exp(a + ib) with exp and sin, cos."""
     expr = expr.replace(sp.tan, lambda x: sp.sin(x) / sp.cos(x))
     expr = expr.replace(sp.cot, lambda x: sp.cos(x) / sp.sin(x))
     expr = expr.replace(sp.sec, lambda x: 1 / sp.cos(x))
     expr = expr.replace(sp.csc, lambda x: 1 / sp.sin(x))
+    expr = expr.replace(sp.sinh, lambda x: (sp.exp(x) - sp.exp(-x)) / 2)
+    expr = expr.replace(sp.cosh, lambda x: (sp.exp(x) + sp.exp(-x)) / 2)
+    expr = expr.replace(sp.tanh, lambda x: (sp.exp(x) - sp.exp(-x)) / (sp.exp(x) + sp.exp(-x)))
 
     def euler(arg: sp.Expr) -> sp.Expr:
         re, im = sp.expand(arg).as_real_imag()
         return sp.exp(re) * (sp.cos(im) + sp.I * sp.sin(im))
 
     return expr.replace(sp.exp, euler)
+
+
+def _reduce_radicands(expr: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
+    """Reduce the base of every fractional power modulo the unit-length relations.
+
+    So :math:`\\sqrt{k_x^2 + k_y^2 + k_z^2}` becomes 1 for a unit :math:`\\mathbf{k}`, as in sympy's
+    own ``Quaternion.from_axis_angle``, which normalises its axis.
+    """
+    if not units:
+        return expr
+    relations = _Relations()
+    for comps in units:
+        relations.unit(comps)
+    unit_symbols = {s for comps in units for s in comps}
+
+    def reduce_base(power: sp.Pow) -> sp.Expr:
+        if power.exp.is_Rational and not power.exp.is_Integer and power.base.free_symbols & unit_symbols:
+            return sp.Pow(relations.remainder(sp.expand(power.base)), power.exp)
+        return power
+
+    return expr.replace(lambda e: isinstance(e, sp.Pow), reduce_base)
 
 
 def _linear_part(arg: sp.Expr, angles: set[sp.Symbol]) -> dict[sp.Symbol, sp.Rational] | None:
@@ -176,80 +268,93 @@ def _linear_part(arg: sp.Expr, angles: set[sp.Symbol]) -> dict[sp.Symbol, sp.Rat
 
 def _algebraically_zero(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> bool:
     """Decide whether ``diff`` vanishes under the trig, i and unit-vector relations."""
-    diff = _to_sin_cos(sp.sympify(diff))
+    try:
+        return _normal_form(diff, units) == 0
+    except (sp.PolynomialError, sp.polys.polyerrors.GeneratorsError):
+        return False  # an expression the polynomial algebra cannot represent: not proved
+
+
+def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
+    """Return the remainder of the numerator of ``diff`` modulo all relations (0 iff an identity)."""
+    diff = _to_sin_cos(_reduce_radicands(sp.sympify(diff), units))
     unit_symbols = {s for comps in units for s in comps}
     angles = diff.free_symbols - unit_symbols
     trig = diff.atoms(sp.sin, sp.cos)
 
-    # base angles: theta = L * phi with L the lcm of the denominators of theta's coefficients
+    # base angles: theta = L * phi with L the lcm of the denominators of theta's coefficients,
+    # so that every argument is an integer combination of base angles plus a constant
     linear = {f: _linear_part(f.args[0], angles) for f in trig}
     denominators: dict[sp.Symbol, list[int]] = {}
     for coeffs in linear.values():
         for sym, c in (coeffs or {}).items():
             denominators.setdefault(sym, []).append(int(c.q))
     base = {sym: sp.Dummy(f"{sym.name}_base", real=True) for sym in denominators}
-    scale = {sym: reduce(lcm, dens, 1) for sym, dens in denominators.items()}
-    rescale = {sym: scale[sym] * base[sym] for sym in base}
+    rescale = {sym: reduce(lcm, dens, 1) * base[sym] for sym, dens in denominators.items()}
+    # an argument that is not linear (sin(a*b), ...) is an angle of its own
+    opaque = {f.args[0]: sp.Dummy("angle", real=True) for f in trig if linear[f] is None}
 
-    relations: list[sp.Expr] = []
-    leading: list[sp.Symbol] = []
-    trailing: list[sp.Symbol] = []
-    replace: dict[sp.Expr, sp.Expr] = {}
+    relations = _Relations()
+    cos_sin: dict[sp.Expr, tuple[sp.Symbol, sp.Symbol]] = {}
 
-    def sin_cos_pair(angle: sp.Expr) -> tuple[sp.Symbol, sp.Symbol]:
-        c, s = sp.Dummy("C"), sp.Dummy("S")
-        relations.append(c**2 + s**2 - 1)
-        leading.append(c)
-        trailing.append(s)
-        replace[sp.cos(angle)] = c
-        replace[sp.sin(angle)] = s
-        return c, s
+    def pair(angle: sp.Expr) -> tuple[sp.Symbol, sp.Symbol]:
+        """The variables (C, S) standing for cos and sin of ``angle``, with C^2 + S^2 = 1."""
+        if angle not in cos_sin:
+            c, s = sp.Dummy("C"), sp.Dummy("S")
+            relations.add(c, (s,), c**2 + s**2 - 1)
+            cos_sin[angle] = (c, s)
+        return cos_sin[angle]
 
-    for phi in base.values():
-        sin_cos_pair(phi)
-    opaque = {}
-    for f in trig:
-        if linear[f] is None and f.args[0] not in opaque:
-            opaque[f.args[0]] = sp.Dummy("angle")
-            sin_cos_pair(opaque[f.args[0]])
+    def expand(arg: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+        """cos and sin of ``n1 phi1 + n2 phi2 + ... + constant`` as polynomials in the (C, S) pairs.
 
-    expr = diff.xreplace({f: f.func(opaque[f.args[0]]) for f in trig if linear[f] is None})
-    expr = sp.expand_trig(expr.xreplace(rescale))
-    expr = expr.xreplace(replace)
-    if expr.atoms(sp.sin, sp.cos) - {a for a in expr.atoms(sp.sin, sp.cos) if not a.free_symbols}:
-        return False  # a trigonometric function the expansion did not reach: cannot prove it
+        Multiples go through Chebyshev polynomials, cos(n phi) = T_n(C) and
+        sin(n phi) = S U_{n-1}(C), and sums through the angle-sum formulas, so even large
+        multiples stay small (sympy's expand_trig does not).
+        """
+        arg = opaque.get(arg, arg).xreplace(rescale)
+        cos_total, sin_total, constant = sp.Integer(1), sp.Integer(0), sp.Integer(0)
+        for term in sp.Add.make_args(sp.expand(arg)):
+            n, phi = term.as_coeff_Mul()
+            if phi.free_symbols:
+                c, s = pair(phi)
+                m = abs(int(n))
+                cos_n = sp.chebyshevt_poly(m, c) if m else sp.Integer(1)
+                sin_n = (s * sp.chebyshevu_poly(m - 1, c) if m else sp.Integer(0)) * (1 if n > 0 else -1)
+            else:
+                constant += term
+                continue
+            cos_total, sin_total = cos_total * cos_n - sin_total * sin_n, sin_total * cos_n + cos_total * sin_n
+        if constant != 0:
+            cos_c, sin_c = sp.cos(constant), sp.sin(constant)
+            if cos_c.atoms(sp.cos, sp.sin) or sin_c.atoms(sp.cos, sp.sin):
+                cos_c, sin_c = pair(constant)  # sin(1), cos(1): unknowns with their own relation
+            cos_total, sin_total = cos_total * cos_c - sin_total * sin_c, sin_total * cos_c + cos_total * sin_c
+        return cos_total, sin_total
 
-    unit_i = sp.Dummy("i")
-    relations.append(unit_i**2 + 1)
-    leading.append(unit_i)
-    expr = expr.xreplace({sp.I: unit_i})
-    for kx, ky, kz in units:
-        relations.append(kx**2 + ky**2 + kz**2 - 1)
-        leading.append(kx)
-        trailing.extend([ky, kz])
+    expr = diff.xreplace({f: expand(f.args[0])[0 if f.func is sp.cos else 1] for f in trig})
+    expr = expr.xreplace(rescale)
+
+    imaginary = sp.Dummy("i")
+    relations.add(imaginary, (), imaginary**2 + 1)
+    expr = expr.xreplace({sp.I: imaginary})
+    for comps in units:
+        relations.unit(comps)
 
     numerator, _ = sp.fraction(sp.together(sp.expand(expr)))
     numerator = sp.expand(numerator)
-    if numerator == 0:
-        return True
     if not numerator.free_symbols:
-        return _constant_is_zero(numerator)
-    # generators: the relations' leading variables first (so lex order picks C, i, k_x as the
-    # leading terms), then their other variables, then every other symbol or unknown function
-    gens = list(dict.fromkeys(leading + trailing + list(sp.Poly(numerator).gens)))
-    _, remainder = sp.reduced(numerator, relations, *gens, order="lex")
+        return sp.Integer(0) if _constant_is_zero(numerator) else numerator
+    remainder = relations.remainder(numerator)
     if remainder == 0:
-        return True
-    remainder_poly = sp.Poly(remainder, *gens)
-    return all(_constant_is_zero(c) for c in remainder_poly.coeffs())
+        return remainder
+    coefficients = sp.Poly(remainder, *relations.gens(remainder)).coeffs()
+    return sp.Integer(0) if all(_constant_is_zero(c) for c in coefficients) else remainder
 
 
 def _constant_is_zero(value: sp.Expr) -> bool:
-    """Decide whether a coefficient of the normal form (a number such as sqrt(3)/2 - cos(pi/6)) is 0."""
+    """Decide whether a number such as ``sqrt(3)/2 - cos(pi/6)`` is zero; undecidable counts as nonzero."""
     value = sp.simplify(value)
-    if value.is_zero is not None:
-        return bool(value.is_zero)
-    return abs(sp.N(value, _DIGITS)) < _TOLERANCE  # sympy cannot tell: 60 digits decide
+    return bool(value.is_zero)
 
 
 # --- step 2: numerical evaluation ------------------------------------------------------------
@@ -262,21 +367,20 @@ def _numerically_equal(pairs: list[tuple[sp.Expr, sp.Expr]], units: list[tuple[s
     plain = sorted(free - set(unit_symbols), key=str)
     symbols = plain + unit_symbols
     rng = random.Random(20180126)
+    flat = [side for pair in pairs for side in pair]
     with mpmath.workdps(_DIGITS):
-        funcs = [sp.lambdify(symbols, [a, b], modules="mpmath") for a, b in pairs]
+        func = sp.lambdify(symbols, flat, modules="mpmath", cse=True)
         for _ in range(_SAMPLES):
             values = {s: mpmath.mpf(rng.uniform(-2.0, 2.0)) for s in plain}
             for comps in units:
                 raw = [mpmath.mpf(rng.gauss(0.0, 1.0)) for _ in comps]
                 length = mpmath.sqrt(sum(x * x for x in raw))
                 values.update({s: x / length for s, x in zip(comps, raw)})
-            args = [values[s] for s in symbols]
-            for func in funcs:
-                try:
-                    a, b = func(*args)
-                except (ZeroDivisionError, ValueError):
-                    continue  # a pole of either side: this point says nothing
-                scale = 1 + max(abs(a), abs(b))
-                if abs(a - b) > _TOLERANCE * scale:
+            try:
+                results = func(*(values[s] for s in symbols))
+            except (ZeroDivisionError, ValueError):
+                continue  # a pole of either side: this point says nothing
+            for a, b in zip(results[::2], results[1::2]):
+                if abs(a - b) > _TOLERANCE * (1 + max(abs(a), abs(b))):
                     return False
     return True
