@@ -52,6 +52,14 @@ def test_mul_matches_numpy_quaternion_for_every_batch_size(n):
     np.testing.assert_allclose(qt.mul(p, q), ref, rtol=1e-14, atol=1e-14)
 
 
+@given(quats)
+def test_one_quaternion_on_many_vectors_is_the_sandwich_within_4_ulp(q):
+    v = np.random.default_rng(7).uniform(-10, 10, size=(40, 3))
+    out = qt.rotate(q, v)  # the matrix path
+    for row, vec in zip(out, v):
+        assert oracles.ulp_error(row, oracles.sandwich(q, vec), math.hypot(*vec)) <= 4
+
+
 @given(quats, quats)
 def test_mul_matches_the_mpmath_table_to_rounding(p, q):
     ref = oracles.hamilton(p, q)
@@ -178,6 +186,17 @@ def test_to_axis_angle_round_trip_and_q_minus_q(q):
     np.testing.assert_array_equal(axis2, axis)
     back = qt.from_axis_angle(axis, angle)
     np.testing.assert_allclose(qt.to_matrix(back), qt.to_matrix(q), atol=1e-13)
+
+
+@pytest.mark.parametrize("angle", [np.pi - 1e-6, np.pi - 1e-12, np.pi])
+def test_near_half_turns_q_and_minus_q_give_the_same_axis_and_angle(angle):
+    axis = np.array([0.6, -0.8, 0.0])
+    q = qt.from_axis_angle(axis, angle)
+    for sign in (1.0, -1.0):
+        got_axis, got_angle = qt.to_axis_angle(sign * q)
+        assert abs(got_angle - angle) <= 4 * np.spacing(np.pi)
+        np.testing.assert_allclose(got_axis, axis, atol=1e-15)
+    assert not np.signbit(qt.to_axis_angle([0.0, 0.0, -1.0, 0.0])[0]).any()
 
 
 def test_identity_axis_is_x_by_convention():

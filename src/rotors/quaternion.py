@@ -301,7 +301,7 @@ def canonical(q: ArrayLike) -> FloatArray:
     """
     arr = _checks.quaternion(q)
     first = np.take_along_axis(arr, np.argmax(arr != 0.0, axis=-1)[..., None], axis=-1)
-    return np.where(first < 0.0, -arr, arr)
+    return np.where(first < 0.0, -arr, arr) + 0.0  # + 0.0: no negative zeros from the flip
 
 
 def from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
