@@ -110,6 +110,7 @@ def rotor_product(theta1: float, theta2: float) -> Figure:
     for z, color, name in ((p, "C0", "p"), (q, "C2", "q"), (pq, "C3", "pq")):
         deg = np.degrees(planar.angle(z))
         _arrow(ax, z, color, f"{name} ({deg:.4g}°)")
+        ax.text(1.12 * z.real, 1.12 * z.imag, f"${name}$", color=color, ha="center", va="center", fontsize=12)
     _arc(ax, 0.0, theta1, 0.25, "C0")
     _arc(ax, theta1, theta1 + theta2, 0.4, "C2")
     ax.legend(loc="lower left", fontsize=9)
