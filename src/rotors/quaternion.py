@@ -147,8 +147,9 @@ def pure(v: ArrayLike) -> FloatArray:
     return np.concatenate([np.zeros(vec.shape[:-1] + (1,)), vec], axis=-1)
 
 
-#: The formulas run on q as given only while |q|^2 lies in this range; then no intermediate
-#: product of q with q or with v can overflow or underflow where the result would not.
+#: The formulas run on q as given only while |q|^2 lies in this range, so that their
+#: intermediate products stay within a factor 2**200 of |v| (of 1, for the matrix); any other
+#: q is first scaled by a power of two.
 _SAFE_NORM2 = (2.0**-200, 2.0**200)
 
 
@@ -214,8 +215,8 @@ def rotate(q: ArrayLike, v: ArrayLike) -> FloatArray:
     Raises
     ------
     ValueError
-        On a zero quaternion, NaN or inf, wrong trailing shapes, or leading shapes that do not
-        broadcast.
+        On a zero quaternion, NaN or inf, wrong trailing shapes, leading shapes that do not
+        broadcast, or vectors so large (near 1e308) that the result overflows.
 
     Examples
     --------
