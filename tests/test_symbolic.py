@@ -53,6 +53,7 @@ TRUE = [
     ("unit quaternion given as a Quaternion", Quaternion(a, *v) * Quaternion(a, *v).inverse(), Quaternion(1, 0, 0, 0), ()),
     ("hyperbolic Pythagoras", sp.cosh(a) ** 2 - sp.sinh(a) ** 2, 1, ()),
     ("constant trigonometry", a * (sp.sin(1) ** 2 + sp.cos(1) ** 2), a, ()),
+    ("cancellation beyond 40 digits", (a + 10**30) ** 2 - 10**60 - 2 * 10**30 * a, a**2, ()),
 ]
 
 FALSE = [

@@ -14,7 +14,9 @@ tests agree, and a ``True`` always rests on exact algebra, never on sampling alo
    Gröbner basis: the remainder is a normal form, zero exactly when the difference vanishes for
    all real values satisfying the constraints.
 2. **Numerically, at random points** that satisfy the constraints, evaluated with 60 digits by
-   mpmath: an independent check that catches a false identity even if step 1 had a bug.
+   mpmath: an independent check that catches a false identity even if step 1 had a bug. Where
+   the two sides cancel beyond those digits, as in :math:`(x + 10^{30})^2 - 10^{60}`, and the
+   algebra proves the identity, the points are evaluated again with 400 digits.
 
 The decision is complete for polynomials in the symbols, ``i``, and ``sin``/``cos``/``tan``/
 ``exp(i·)`` of rational combinations of the angles. Other functions (``exp`` of a real
@@ -37,8 +39,8 @@ from sympy.core.function import AppliedUndef
 
 __all__ = ["is_identity", "vector", "quaternion"]
 
-_DIGITS = 60
-_TOLERANCE = mpmath.mpf(10) ** -40
+_DIGITS = 60  # working precision of the numerical check; differences below 10**-(_DIGITS - 20) pass
+_MORE_DIGITS = 400  # the second look, for identities with heavy cancellation
 _SAMPLES = 3
 #: Assumptions a symbol may carry: none, or "real". Others (positive, integer, ...) let sympy
 #: simplify while an expression is built, which "for all real values" would not allow.
@@ -176,7 +178,15 @@ def is_identity(lhs: object, rhs: object, *, unit: Iterable[object] = ()) -> boo
     left, right = left.xreplace(real), right.xreplace(real)
     units = [tuple(real[s] for s in comps) for comps in units]
     pairs = list(zip(left, right))
-    return _numerically_equal(pairs, units) and all(_algebraically_zero(a - b, units) for a, b in pairs)
+    if _numerically_equal(pairs, units):
+        return _algebraically_zero_all(pairs, units)
+    # The numbers disagree. Only a true identity whose terms cancel beyond 40 digits could
+    # still hold: then the algebra proves it and many more digits must agree as well.
+    return _algebraically_zero_all(pairs, units) and _numerically_equal(pairs, units, digits=_MORE_DIGITS)
+
+
+def _algebraically_zero_all(pairs: list[tuple[sp.Expr, sp.Expr]], units: list[tuple[sp.Symbol, ...]]) -> bool:
+    return all(_algebraically_zero(a - b, units) for a, b in pairs)
 
 
 # --- step 1: exact decision ------------------------------------------------------------------
@@ -360,15 +370,18 @@ def _constant_is_zero(value: sp.Expr) -> bool:
 # --- step 2: numerical evaluation ------------------------------------------------------------
 
 
-def _numerically_equal(pairs: list[tuple[sp.Expr, sp.Expr]], units: list[tuple[sp.Symbol, ...]]) -> bool:
-    """Compare both sides at random real points (unit vectors on the sphere), with 60 digits."""
+def _numerically_equal(
+    pairs: list[tuple[sp.Expr, sp.Expr]], units: list[tuple[sp.Symbol, ...]], digits: int = _DIGITS
+) -> bool:
+    """Compare both sides at random real points (unit vectors on the sphere), to ``digits - 20`` digits."""
     unit_symbols = [s for comps in units for s in comps]
     free = set().union(*(a.free_symbols | b.free_symbols for a, b in pairs))
     plain = sorted(free - set(unit_symbols), key=str)
     symbols = plain + unit_symbols
     rng = random.Random(20180126)
     flat = [side for pair in pairs for side in pair]
-    with mpmath.workdps(_DIGITS):
+    with mpmath.workdps(digits):
+        tolerance = mpmath.mpf(10) ** (20 - digits)
         func = sp.lambdify(symbols, flat, modules="mpmath", cse=True)
         for _ in range(_SAMPLES):
             values = {s: mpmath.mpf(rng.uniform(-2.0, 2.0)) for s in plain}
@@ -381,6 +394,6 @@ def _numerically_equal(pairs: list[tuple[sp.Expr, sp.Expr]], units: list[tuple[s
             except (ZeroDivisionError, ValueError):
                 continue  # a pole of either side: this point says nothing
             for a, b in zip(results[::2], results[1::2]):
-                if abs(a - b) > _TOLERANCE * (1 + max(abs(a), abs(b))):
+                if abs(a - b) > tolerance * (1 + max(abs(a), abs(b))):
                     return False
     return True
