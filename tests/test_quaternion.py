@@ -253,7 +253,7 @@ def test_inputs_are_never_modified():
         (lambda: qt.from_axis_angle([0, 0, 0], 1.0), "zero vector"),
         (lambda: qt.from_axis_angle([0, 0, 1], np.nan), "NaN"),
         (lambda: qt.conj(5.0), r"shape \(\.\.\., 4\)"),
-        (lambda: qt.rotate([0.92, 0, 0, 0.38], [1.7e308, 1.7e308, 0]), "overflow"),
+        (lambda: qt.rotate([0.92, 0, 0, 0.38], [1.7e308, 1.7e308, 0]), "overflows"),
         (lambda: qt.rotate([[0.92, 0, 0, 0.38]] * 2, [[1.7e308, 1.7e308, 0]] * 2), "overflow"),
         (lambda: qt.mul([1e200, 0, 0, 0], [1e200, 0, 0, 0]), "overflow"),
         (lambda: qt.rotate([1, 0, 0, 0], ["1", "2", "3"]), "real numbers"),
@@ -305,3 +305,55 @@ def test_tiny_angles_below_the_squaring_underflow():
 @given(axes, st.floats(-10, 10, allow_nan=False))
 def test_from_axis_angle_is_a_unit_quaternion(axis, angle):
     assert qt.norm(qt.from_axis_angle(axis, angle)) == pytest.approx(1.0, abs=4e-16)
+
+
+@pytest.mark.parametrize("q_scale", [1e-200, 1e-30, 1.0, 1e30, 1e200])
+@pytest.mark.parametrize("v_scale", [1e-300, 1e-250, 1.0, 1e250, 1e307])
+def test_extreme_vectors_and_quaternions_together(q_scale, v_scale):
+    q = np.array([0.5, 0.5, 0.5, 0.5])  # a third of a turn about (1, 1, 1): x -> y -> z -> x
+    v = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 0.5]]) * v_scale
+    expected = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.5, 0.0, 0.0]]) * v_scale
+    for out in (qt.rotate(q_scale * q, v),                       # one q, many v: the matrix path
+                qt.rotate(np.tile(q_scale * q, (3, 1)), v),      # paired rows
+                np.array([qt.rotate(q_scale * q, row) for row in v])):  # one pair at a time
+        np.testing.assert_allclose(out, expected, rtol=0, atol=1e-15 * v_scale)
+
+
+def test_a_batch_mixing_scales_rescales_only_what_it_must():
+    q = np.array([[1.0, 0, 0, 1.0], [1e-200, 0, 0, 1e-200], [1e200, 0, 0, 1e200], [3.0, 0, 0, 3.0]])
+    v = np.array([[1.0, 0, 0], [1e-300, 0, 0], [1e300, 0, 0], [2.0, 0, 0]])
+    np.testing.assert_allclose(qt.rotate(q, v), [[0, 1, 0], [0, 1e-300, 0], [0, 1e300, 0], [0, 2, 0]], atol=1e-15)
+    with pytest.raises(ValueError, match="zero quaternion"):
+        qt.rotate(np.vstack([q, np.zeros(4)]), np.vstack([v, np.ones(3)]))
+    with pytest.raises(ValueError, match="v contains NaN"):
+        qt.rotate(q, np.vstack([v[:3], [np.nan, 0, 0]]))
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda: qt.rotate([0.92, 0, 0, 0.38], [[1.7e308, 1.7e308, 0]] * 2), "overflows"),
+        (lambda: qt.inverse([1e-310, 0, 0, 0]), "overflows"),
+        (lambda: qt.norm([1e308] * 4), "overflows"),
+        (lambda: qt.rotate([np.nan, 0, 0, 1], np.ones((4, 3))), "q contains NaN"),
+        (lambda: qt.to_matrix([[1, 0, 0, 0], [np.inf, 0, 0, 0]]), "q contains NaN"),
+        (lambda: qt.mul([1, 0, 0, 0], [[1, 0, 0, 0], [0, np.nan, 0, 0]]), "q contains NaN"),
+    ],
+)
+def test_results_beyond_float64_and_bad_entries_are_named(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()
+
+
+def test_a_vector_near_the_float_limit_rotates_when_its_image_fits():
+    np.testing.assert_allclose(qt.rotate([0.9] * 4, [1e308, 0, 0]), [0, 1e308, 0], rtol=1e-15, atol=1e293)
+    np.testing.assert_allclose(qt.rotate([0.9] * 4, [[1e308, 0, 0]] * 2), [[0, 1e308, 0]] * 2, rtol=1e-15, atol=1e293)
+
+
+def test_one_element_and_a_batch_give_the_same_bits():
+    q, p, v = rng.normal(size=(500, 4)), rng.normal(size=(500, 4)), rng.normal(size=(500, 3))
+    batch_mul, batch_rot, batch_mat = qt.mul(p, q), qt.rotate(q, v), qt.to_matrix(q)
+    for i in range(0, 500, 7):
+        np.testing.assert_array_equal(qt.mul(p[i], q[i]), batch_mul[i])
+        np.testing.assert_array_equal(qt.rotate(q[i], v[i]), batch_rot[i])
+        np.testing.assert_array_equal(qt.to_matrix(q[i]), batch_mat[i])

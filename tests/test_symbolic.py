@@ -50,10 +50,14 @@ TRUE = [
      Quaternion.from_axis_angle(tuple(k), t) * quaternion(0, v) * Quaternion.from_axis_angle(tuple(k), t).conjugate(),
      quaternion(0, rodrigues(v, k, t)), (k,)),
     ("unit quaternion: q q* = 1", quaternion(a, v) * quaternion(a, -v), quaternion(1, sp.zeros(3, 1)), (sp.Matrix([a, *v]),)),
-    ("unit quaternion given as a Quaternion", Quaternion(a, *v) * Quaternion(a, *v).inverse(), Quaternion(1, 0, 0, 0), ()),
+    ("q times its inverse is 1", Quaternion(a, *v) * Quaternion(a, *v).inverse(), Quaternion(1, 0, 0, 0), ()),
     ("hyperbolic Pythagoras", sp.cosh(a) ** 2 - sp.sinh(a) ** 2, 1, ()),
     ("constant trigonometry", a * (sp.sin(1) ** 2 + sp.cos(1) ** 2), a, ()),
     ("cancellation beyond 40 digits", (a + 10**30) ** 2 - 10**60 - 2 * 10**30 * a, a**2, ()),
+    ("a huge multiple", sp.sin(200 * a) ** 2 + sp.cos(200 * a) ** 2, 1, ()),
+    ("an unevaluated constant angle", sp.sin(a + sp.pi / 7), sp.sin(a) * sp.cos(sp.pi / 7) + sp.cos(a) * sp.sin(sp.pi / 7), ()),
+    ("mixed rational multiples", sp.cos(a / 3 + b / 2), sp.cos(a / 3) * sp.cos(b / 2) - sp.sin(a / 3) * sp.sin(b / 2), ()),
+    ("floats are their exact values", 0.5 * a + 0.25, (2 * a + 1) / 4, ()),
 ]
 
 FALSE = [
@@ -78,6 +82,9 @@ BEYOND_DIGITS = [
     ("arctangent of a huge number is not pi/2", sp.atan(10**150), sp.pi / 2, ()),
     ("arctangent plus a symbol", a + sp.atan(10**150), a + sp.pi / 2, ()),
     ("pi is not its 150-digit value", sp.pi, sp.N(sp.pi, 150), ()),
+    ("a coefficient equal to 1/2 only after simplification",
+     a + sp.Rational(1, 10**50) * sp.sin(a * sp.sin(2) / (sp.sin(1) * sp.cos(1)) / 2), a, ()),
+    ("a float below the tolerance", (a + 1) * (a + 1e-45), a**2 + a + 1e-45, ()),
 ]
 
 
@@ -146,6 +153,10 @@ def test_unknown_functions_are_not_assumed_to_cancel_wrongly():
         (lambda: is_identity(sp.nan, 0), "undefined or infinite"),
         (lambda: is_identity(sp.oo, sp.oo), "undefined or infinite"),
         (lambda: is_identity(sp.sqrt(sp.Symbol("p", positive=True) ** 2), sp.Symbol("p", positive=True)), "assumptions"),
+        (lambda: is_identity(sp.Derivative(sp.sin(a / 2), a), sp.cos(a / 2) / 2), "Derivative"),
+        (lambda: is_identity(sp.Sum(sp.sin(b), (b, 1, 3)), 0), "Sum"),
+        (lambda: is_identity(sp.Subs(sp.sin(b), b, a), sp.sin(a)), "Subs"),
+        (lambda: is_identity(sp.CRootOf(b**5 - b - 1, 0) * a, a), "RootOf"),
         (lambda: is_identity(a, a, unit=[k, sp.Matrix([k[0], a, b])]), "more than one unit vector"),
         (lambda: is_identity(object(), a), "not a sympy expression"),
     ],

@@ -3,8 +3,8 @@
 Each formula in the package is written once, as a function of components that uses only
 arithmetic (and ``.conjugate()``), so it runs unchanged on Python numbers and on numpy arrays:
 
-- for a batch of one, :func:`apply` calls it on Python floats or complex numbers, which costs a
-  microsecond where a numpy expression costs one per operation;
+- for a batch of one, :func:`apply` calls it on Python floats, which costs a microsecond where
+  a numpy expression costs one per operation;
 - for a large batch, it calls it on consecutive row blocks that stay in cache, instead of
   making one pass over memory per operation. The loop is over blocks of thousands of rows,
   never over elements.
@@ -50,7 +50,9 @@ def apply(formula: Formula, width: int, rows: list[FloatArray], dtype: type = np
     check and explain.
     """
     n = rows[0].shape[0]
-    if n == 1:
+    # Python's complex product rounds differently from numpy's (which may fuse multiply-adds),
+    # so only real formulas take the scalar path: any batch size then gives the same bits.
+    if n == 1 and np.dtype(dtype).kind == "f":
         scalars = [x for r in rows for x in r[0].view(dtype).tolist()]
         try:
             result = formula(*scalars)

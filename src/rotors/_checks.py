@@ -17,8 +17,8 @@ FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
 
-def finite(x: ArrayLike, name: str, *, dtype: type = np.float64) -> NDArray:
-    """Return ``x`` as an array of ``dtype``, raising ValueError if it is not numeric or not finite.
+def numeric(x: ArrayLike, name: str, *, dtype: type = np.float64) -> NDArray:
+    """Return ``x`` as an array of ``dtype``, raising ValueError if it is not made of numbers.
 
     Strings are refused (numpy would parse them), and so are complex numbers where ``dtype`` is real.
     """
@@ -26,44 +26,67 @@ def finite(x: ArrayLike, name: str, *, dtype: type = np.float64) -> NDArray:
     is_complex = np.dtype(dtype).kind == "c"
     if raw.dtype.kind not in ("biufc" if is_complex else "biuf"):
         raise ValueError(f"{name} must be {'numbers' if is_complex else 'real numbers'}, got {x!r}")
-    arr = raw.astype(dtype, copy=False)
+    return raw.astype(dtype, copy=False)
+
+
+def require_finite(arr: NDArray, name: str) -> NDArray:
+    """Return ``arr``, raising ValueError if any entry is NaN or infinite."""
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} contains NaN or infinity")
     return arr
 
 
-def trailing(x: ArrayLike, width: int, name: str) -> FloatArray:
-    """Return ``x`` as a finite float array whose last axis has length ``width``."""
-    arr = finite(x, name)
+def finite(x: ArrayLike, name: str, *, dtype: type = np.float64) -> NDArray:
+    """Return ``x`` as a finite array of ``dtype``, raising ValueError otherwise."""
+    return require_finite(numeric(x, name, dtype=dtype), name)
+
+
+def trailing(x: ArrayLike, width: int, name: str, *, check_finite: bool = True) -> FloatArray:
+    """Return ``x`` as a float array whose last axis has length ``width`` (and finite, by default).
+
+    Functions whose result is never finite when an input is not (every formula multiplies each
+    input entry into the result) pass ``check_finite=False`` and check the result instead: one
+    pass over memory instead of two. They report the input's fault, if it is one, afterwards.
+    """
+    arr = numeric(x, name)
     if arr.ndim == 0 or arr.shape[-1] != width:
         raise ValueError(f"{name} must have shape (..., {width}), got shape {arr.shape}")
-    return arr
+    return require_finite(arr, name) if check_finite else arr
 
 
-def quaternion(q: ArrayLike, name: str = "q") -> FloatArray:
-    """Return ``q`` as a finite (..., 4) float array."""
-    return trailing(q, 4, name)
+def quaternion(q: ArrayLike, name: str = "q", *, check_finite: bool = True) -> FloatArray:
+    """Return ``q`` as a (..., 4) float array, finite unless ``check_finite`` is false."""
+    return trailing(q, 4, name, check_finite=check_finite)
 
 
-def vector(v: ArrayLike, name: str = "v") -> FloatArray:
-    """Return ``v`` as a finite (..., 3) float array."""
-    return trailing(v, 3, name)
+def vector(v: ArrayLike, name: str = "v", *, check_finite: bool = True) -> FloatArray:
+    """Return ``v`` as a (..., 3) float array, finite unless ``check_finite`` is false."""
+    return trailing(v, 3, name, check_finite=check_finite)
 
 
 def row_scaled(arr: FloatArray) -> tuple[FloatArray, IntArray]:
     """Split each row (last axis) as ``mantissa * 2**exponent`` with max |mantissa| in [0.5, 1).
 
-    The scaling is exact, so the mantissa is the same direction; a zero row stays zero with
-    exponent 0.
+    The scaling is by a power of two, so the mantissa has the same direction, exactly unless a
+    component is so much smaller than the largest that it falls into the subnormal range; a zero
+    row stays zero with exponent 0.
     """
     _, exponent = np.frexp(np.max(np.abs(arr), axis=-1, initial=0.0))
     return np.ldexp(arr, -exponent[..., None]), exponent
 
 
 def row_norm(arr: FloatArray) -> FloatArray:
-    """Return the Euclidean length of each row without overflow or underflow."""
+    """Return the Euclidean length of each row: no intermediate overflow or underflow."""
     mantissa, exponent = row_scaled(arr)
-    return np.ldexp(np.sqrt(np.einsum("...i,...i->...", mantissa, mantissa)), exponent)
+    with np.errstate(over="ignore"):  # a norm beyond float64 is inf, for the caller to report
+        return np.ldexp(np.sqrt(np.einsum("...i,...i->...", mantissa, mantissa)), exponent)
+
+
+def finite_result(out: FloatArray, what: str) -> FloatArray:
+    """Return ``out``, raising ValueError if the (finite) inputs gave a result beyond float64."""
+    if not np.all(np.isfinite(out)):
+        raise ValueError(f"{what} overflows float64")
+    return out
 
 
 def nonzero_rows(arr: FloatArray, name: str, what: str) -> tuple[FloatArray, IntArray]:

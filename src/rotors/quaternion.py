@@ -65,10 +65,14 @@ def mul(p: ArrayLike, q: ArrayLike) -> FloatArray:
     >>> qt.mul(j, i)   # ji = -k
     array([ 0.,  0.,  0., -1.])
     """
-    shape, rows = _blocks.broadcast_rows((_checks.quaternion(p, "p"), _checks.quaternion(q, "q")), "p and q")
+    left = _checks.quaternion(p, "p", check_finite=False)
+    right = _checks.quaternion(q, "q", check_finite=False)
+    shape, rows = _blocks.broadcast_rows((left, right), "p and q")
     out = _blocks.apply(_product, 4, rows, np.complex128)
-    if not np.isfinite(out).all():
-        raise ValueError("the product overflowed float64: p and q are too large")
+    if not np.isfinite(out).all():  # every entry of p and q enters every component
+        _checks.require_finite(left, "p")
+        _checks.require_finite(right, "q")
+        _checks.finite_result(out, "the product")
     return out.reshape(shape + (4,))
 
 
@@ -82,7 +86,7 @@ def conj(q: ArrayLike) -> FloatArray:
     array([ 1., -2., -3., -4.])
     """
     arr = _checks.quaternion(q)
-    return np.concatenate([arr[..., :1], -arr[..., 1:]], axis=-1)
+    return np.concatenate([arr[..., :1], -arr[..., 1:]], axis=-1) + 0.0  # + 0.0: no -0.0
 
 
 def norm(q: ArrayLike) -> FloatArray:
@@ -94,7 +98,7 @@ def norm(q: ArrayLike) -> FloatArray:
     >>> float(qt.norm([1.0, 1.0, 1.0, 1.0]))
     2.0
     """
-    return _checks.row_norm(_checks.quaternion(q))[()]
+    return _checks.finite_result(_checks.row_norm(_checks.quaternion(q)), "the norm")[()]
 
 
 def normalize(q: ArrayLike) -> FloatArray:
@@ -131,7 +135,9 @@ def inverse(q: ArrayLike) -> FloatArray:
     """
     mantissa, exponent = _checks.nonzero_quaternion(q)
     norm2 = np.einsum("...i,...i->...", mantissa, mantissa)
-    return np.ldexp(conj(mantissa) / norm2[..., None], -exponent[..., None])
+    with np.errstate(over="ignore"):
+        inv = np.ldexp(conj(mantissa) / norm2[..., None], -exponent[..., None])
+    return _checks.finite_result(inv, "the inverse")
 
 
 def pure(v: ArrayLike) -> FloatArray:
@@ -147,10 +153,10 @@ def pure(v: ArrayLike) -> FloatArray:
     return np.concatenate([np.zeros(vec.shape[:-1] + (1,)), vec], axis=-1)
 
 
-#: The formulas run on q as given only while |q|^2 lies in this range, so that their
-#: intermediate products stay within a factor 2**200 of |v| (of 1, for the matrix); any other
-#: q is first scaled by a power of two.
-_SAFE_NORM2 = (2.0**-200, 2.0**200)
+#: The formulas run on q as given only while |q|^2 lies in this range, so that their largest
+#: intermediate products stay within a factor 2**8 of |v| (of 1, for the matrix); the rows of
+#: any other q are first scaled by a power of two.
+_SAFE_NORM2 = (2.0**-8, 2.0**8)
 
 
 def _guarded(norm2: float) -> float:
@@ -158,21 +164,30 @@ def _guarded(norm2: float) -> float:
     return norm2 * ((norm2 > _SAFE_NORM2[0]) * (norm2 < _SAFE_NORM2[1]))
 
 
-def _evaluate(formula: _blocks.Formula, width: int, q: FloatArray, others: list[FloatArray]) -> FloatArray:
-    """Apply a formula that does not depend on the scale of ``q``, rescaling ``q`` only if it must.
+def _evaluate(formula: _blocks.Formula, width: int, q: FloatArray, v: FloatArray | None = None) -> FloatArray:
+    """Apply a rotation formula to rows of ``q`` (and ``v``), rescaling only the rows that need it.
 
-    The formulas divide by :func:`_guarded` :math:`|q|^2` instead of checking q first (a pass
-    over the input saved), so where |q| is zero, tiny or huge the result is not finite. Only then
-    is each row of ``q`` scaled by a power of two (exact: the same rotation) and the formula run
-    again; what is still not finite, a zero quaternion or a vector too large, is reported.
+    ``formula`` must not depend on the scale of ``q`` and be linear in ``v``. Its division by
+    :func:`_guarded` :math:`|q|^2` makes a row's result non-finite wherever |q| is zero or far
+    from 1, and a NaN or inf in the inputs does the same, so one check of the result replaces
+    checks of the inputs. Only the rows that fail are looked at again: a non-finite input or a
+    zero quaternion is reported, the others are recomputed with ``q`` and ``v`` scaled by powers
+    of two (exact: the same rotation), and a result still beyond float64 is reported as such.
     """
+    others = [] if v is None else [v]
     out = _blocks.apply(formula, width, [q, *others])
-    if np.isfinite(out).all():
+    bad = ~np.isfinite(out).all(axis=-1)
+    if not bad.any():
         return out
-    mantissa, _ = _checks.nonzero_quaternion(q)
-    out = _blocks.apply(formula, width, [mantissa, *others])
-    if not np.isfinite(out).all():
-        raise ValueError("the result overflowed float64: the vector is too large")
+    _checks.require_finite(q[bad], "q")
+    q_mantissa, _ = _checks.nonzero_rows(q[bad], "q", "quaternion, which is not invertible and is no rotation")
+    if v is None:
+        out[bad] = _checks.finite_result(_blocks.apply(formula, width, [q_mantissa]), "the result")
+        return out
+    v_mantissa, v_exponent = _checks.row_scaled(_checks.require_finite(v[bad], "v"))
+    with np.errstate(over="ignore"):  # an overflow is reported just below
+        again = np.ldexp(_blocks.apply(formula, width, [q_mantissa, v_mantissa]), v_exponent[:, None])
+    out[bad] = _checks.finite_result(again, "the rotated vector")
     return out
 
 
@@ -226,15 +241,19 @@ def rotate(q: ArrayLike, v: ArrayLike) -> FloatArray:
     >>> np.round(qt.rotate(q, [1.0, 0.0, 0.0]), 12) + 0.0
     array([0., 1., 0.])
     """
-    arr = _checks.quaternion(q)
-    vec = _checks.vector(v)
+    arr = _checks.quaternion(q, check_finite=False)  # checked through the result
+    vec = _checks.vector(v, check_finite=False)
     if arr.size == 4 and vec.size > 3:
         shape = _checks.batch_shape(arr.shape[:-1], vec.shape[:-1], names="q and v")
-        matrix = _evaluate(_matrix, 9, arr.reshape(1, 4), []).reshape(3, 3)
+        matrix = _evaluate(_matrix, 9, arr.reshape(1, 4)).reshape(3, 3)
         # (R v^T)^T, with the long axis last for BLAS: twice as fast as v @ R^T
-        return (matrix @ vec.reshape(-1, 3).T).T.reshape(shape + (3,))
+        with np.errstate(all="ignore"):  # NaN, inf and overflow are caught just below
+            out = (matrix @ vec.reshape(-1, 3).T).T.reshape(shape + (3,))
+        if np.isfinite(out).all():
+            return out
+        arr = np.broadcast_to(arr, shape + (4,))  # NaN, inf or overflow: let the rows tell
     shape, rows = _blocks.broadcast_rows((arr, vec), "q and v")
-    return _evaluate(_rotated, 3, rows[0], rows[1:]).reshape(shape + (3,))
+    return _evaluate(_rotated, 3, *rows).reshape(shape + (3,))
 
 
 def _matrix(s: float, x: float, y: float, z: float) -> tuple:
@@ -281,9 +300,9 @@ def to_matrix(q: ArrayLike) -> FloatArray:
            [ 1.,  0.,  0.],
            [ 0.,  0.,  1.]])
     """
-    arr = _checks.quaternion(q)
+    arr = _checks.quaternion(q, check_finite=False)  # checked through the result
     shape, rows = _blocks.broadcast_rows((arr,), "q")
-    return _evaluate(_matrix, 9, rows[0], []).reshape(shape + (3, 3))
+    return _evaluate(_matrix, 9, rows[0]).reshape(shape + (3, 3))
 
 
 def canonical(q: ArrayLike) -> FloatArray:

@@ -41,6 +41,10 @@ __all__ = ["is_identity", "vector", "quaternion"]
 
 _DIGITS = 60  # working precision of the numerical check; differences below 10**-(_DIGITS - 20) pass
 _MORE_DIGITS = 400  # the second look, for identities with heavy cancellation
+_MAX_MULTIPLE = 64  # sin(n phi) for |n| up to this is expanded in sin(phi), cos(phi)
+#: Constructs "equal for all real values" does not cover, or that cannot be evaluated.
+_UNSUPPORTED = (sp.Derivative, sp.Integral, sp.Subs, sp.Sum, sp.Product, sp.Limit, sp.Order,
+                sp.polys.rootoftools.RootOf, sp.RootSum)
 _SAMPLES = 3
 #: Assumptions a symbol may carry: none, or "real". Others (positive, integer, ...) let sympy
 #: simplify while an expression is built, which "for all real values" would not allow.
@@ -89,7 +93,8 @@ def _as_matrix(side: object, name: str) -> sp.Matrix:
         matrix = sp.Matrix([[expr]])
     for entry in matrix:
         _check_supported(entry, name)
-    return matrix
+    # a float stands for its exact binary value, so that no digit of it is lost to rounding
+    return matrix.xreplace({f: sp.Rational(f) for f in matrix.atoms(sp.Float)})
 
 
 def _check_supported(expr: sp.Expr, name: str) -> None:
@@ -100,6 +105,9 @@ def _check_supported(expr: sp.Expr, name: str) -> None:
         raise ValueError(f"{name} contains an undefined or infinite value: {expr}")
     if expr.has(sp.Piecewise) or expr.atoms(sp.core.relational.Relational, sp.logic.boolalg.BooleanFunction):
         raise ValueError(f"{name} contains a condition (Piecewise or a relation), which is not supported")
+    unsupported = expr.atoms(*_UNSUPPORTED)
+    if unsupported:
+        raise ValueError(f"{name} contains {sorted(type(e).__name__ for e in unsupported)}: evaluate it first (doit())")
     unknown = expr.atoms(AppliedUndef)
     if unknown:
         raise ValueError(f"{name} contains undefined functions {sorted(map(str, unknown))}")
@@ -178,11 +186,10 @@ def is_identity(lhs: object, rhs: object, *, unit: Iterable[object] = ()) -> boo
     left, right = left.xreplace(real), right.xreplace(real)
     units = [tuple(real[s] for s in comps) for comps in units]
     pairs = list(zip(left, right))
-    if _numerically_equal(pairs, units):
+    if _numerically_equal(pairs, units) or _numerically_equal(pairs, units, digits=_MORE_DIGITS):
+        # (the second look: a true identity whose terms cancel beyond 40 digits)
         return _algebraically_zero_all(pairs, units)
-    # The numbers disagree. Only a true identity whose terms cancel beyond 40 digits could
-    # still hold: then the algebra proves it and many more digits must agree as well.
-    return _algebraically_zero_all(pairs, units) and _numerically_equal(pairs, units, digits=_MORE_DIGITS)
+    return False
 
 
 def _algebraically_zero_all(pairs: list[tuple[sp.Expr, sp.Expr]], units: list[tuple[sp.Symbol, ...]]) -> bool:
@@ -258,22 +265,23 @@ def _reduce_radicands(expr: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.E
     return expr.replace(lambda e: isinstance(e, sp.Pow), reduce_base)
 
 
-def _linear_part(arg: sp.Expr, angles: set[sp.Symbol]) -> dict[sp.Symbol, sp.Rational] | None:
-    """Return {symbol: rational coefficient} if ``arg`` is linear in ``angles`` plus a constant."""
-    arg = sp.expand(arg)
+def _linear_part(arg: sp.Expr, angles: set[sp.Symbol]) -> tuple[dict[sp.Symbol, sp.Rational], sp.Expr] | None:
+    """Return ``({angle: rational coefficient}, constant)`` if ``arg`` is such a combination, else None.
+
+    Each term must be literally a rational times one angle symbol, or free of symbols: the
+    coefficients are read, never simplified, so the expansion uses exactly these numbers.
+    """
     coeffs: dict[sp.Symbol, sp.Rational] = {}
-    for term in sp.Add.make_args(arg):
-        free = term.free_symbols
-        if not free:
+    constant = sp.Integer(0)
+    for term in sp.Add.make_args(sp.expand(arg)):
+        if not term.free_symbols:
+            constant += term
             continue
-        if len(free) != 1 or not free <= angles:
-            return None
-        (sym,) = free
-        c = sp.simplify(term / sym)
-        if not c.is_Rational:
+        c, sym = term.as_coeff_Mul()
+        if not (c.is_Rational and sym in angles):
             return None
         coeffs[sym] = coeffs.get(sym, sp.Integer(0)) + c
-    return coeffs
+    return coeffs, constant
 
 
 def _algebraically_zero(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> bool:
@@ -295,13 +303,15 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
     # so that every argument is an integer combination of base angles plus a constant
     linear = {f: _linear_part(f.args[0], angles) for f in trig}
     denominators: dict[sp.Symbol, list[int]] = {}
-    for coeffs in linear.values():
-        for sym, c in (coeffs or {}).items():
+    for part in linear.values():
+        for sym, c in (part[0] if part else {}).items():
             denominators.setdefault(sym, []).append(int(c.q))
     base = {sym: sp.Dummy(f"{sym.name}_base", real=True) for sym in denominators}
-    rescale = {sym: reduce(lcm, dens, 1) * base[sym] for sym, dens in denominators.items()}
-    # an argument that is not linear (sin(a*b), ...) is an angle of its own
-    opaque = {f.args[0]: sp.Dummy("angle", real=True) for f in trig if linear[f] is None}
+    scale = {sym: reduce(lcm, dens, 1) for sym, dens in denominators.items()}
+    rescale = {sym: scale[sym] * base[sym] for sym in base}
+    # an argument that is not linear (sin(a*b), ...), or a multiple beyond _MAX_MULTIPLE, is an
+    # angle of its own: still sound, only its relation to other angles is not used
+    opaque: dict[sp.Expr, sp.Symbol] = {}
 
     relations = _Relations()
     cos_sin: dict[sp.Expr, tuple[sp.Symbol, sp.Symbol]] = {}
@@ -314,25 +324,30 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
             cos_sin[angle] = (c, s)
         return cos_sin[angle]
 
-    def expand(arg: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
-        """cos and sin of ``n1 phi1 + n2 phi2 + ... + constant`` as polynomials in the (C, S) pairs.
+    def multiples(f: sp.Expr) -> tuple[list[tuple[int, sp.Symbol]], sp.Expr]:
+        """The argument of ``f`` as [(n, base angle), ...] and a constant."""
+        part = linear[f]
+        if part is not None:
+            terms = [(int(c * scale[sym]), base[sym]) for sym, c in part[0].items() if c != 0]
+            if all(abs(n) <= _MAX_MULTIPLE for n, _ in terms):
+                return terms, part[1]
+        angle = opaque.setdefault(f.args[0], sp.Dummy("angle", real=True))
+        return [(1, angle)], sp.Integer(0)
+
+    def expand(f: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+        """cos and sin of the argument of ``f`` as polynomials in the (C, S) pairs.
 
         Multiples go through Chebyshev polynomials, cos(n phi) = T_n(C) and
         sin(n phi) = S U_{n-1}(C), and sums through the angle-sum formulas, so even large
         multiples stay small (sympy's expand_trig does not).
         """
-        arg = opaque.get(arg, arg).xreplace(rescale)
-        cos_total, sin_total, constant = sp.Integer(1), sp.Integer(0), sp.Integer(0)
-        for term in sp.Add.make_args(sp.expand(arg)):
-            n, phi = term.as_coeff_Mul()
-            if phi.free_symbols:
-                c, s = pair(phi)
-                m = abs(int(n))
-                cos_n = sp.chebyshevt_poly(m, c) if m else sp.Integer(1)
-                sin_n = (s * sp.chebyshevu_poly(m - 1, c) if m else sp.Integer(0)) * (1 if n > 0 else -1)
-            else:
-                constant += term
-                continue
+        terms, constant = multiples(f)
+        cos_total, sin_total = sp.Integer(1), sp.Integer(0)
+        for n, phi in terms:
+            c, s = pair(phi)
+            m = abs(n)
+            cos_n = sp.chebyshevt_poly(m, c)
+            sin_n = s * sp.chebyshevu_poly(m - 1, c) * (1 if n > 0 else -1)
             cos_total, sin_total = cos_total * cos_n - sin_total * sin_n, sin_total * cos_n + cos_total * sin_n
         if constant != 0:
             cos_c, sin_c = sp.cos(constant), sp.sin(constant)
@@ -341,7 +356,7 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
             cos_total, sin_total = cos_total * cos_c - sin_total * sin_c, sin_total * cos_c + cos_total * sin_c
         return cos_total, sin_total
 
-    expr = diff.xreplace({f: expand(f.args[0])[0 if f.func is sp.cos else 1] for f in trig})
+    expr = diff.xreplace({f: expand(f)[0 if f.func is sp.cos else 1] for f in trig})
     expr = expr.xreplace(rescale)
 
     imaginary = sp.Dummy("i")
@@ -382,7 +397,10 @@ def _numerically_equal(
     flat = [side for pair in pairs for side in pair]
     with mpmath.workdps(digits):
         tolerance = mpmath.mpf(10) ** (20 - digits)
-        func = sp.lambdify(symbols, flat, modules="mpmath", cse=True)
+        try:
+            func = sp.lambdify(symbols, flat, modules="mpmath", cse=True)
+        except Exception as exc:  # a construct that has no numerical meaning to mpmath
+            raise ValueError(f"the identity cannot be evaluated numerically: {exc}") from exc
         for _ in range(_SAMPLES):
             values = {s: mpmath.mpf(rng.uniform(-2.0, 2.0)) for s in plain}
             for comps in units:
@@ -393,6 +411,8 @@ def _numerically_equal(
                 results = func(*(values[s] for s in symbols))
             except (ZeroDivisionError, ValueError):
                 continue  # a pole of either side: this point says nothing
+            except (NameError, TypeError, AttributeError) as exc:
+                raise ValueError(f"the identity cannot be evaluated numerically: {exc}") from exc
             for a, b in zip(results[::2], results[1::2]):
                 if abs(a - b) > tolerance * (1 + max(abs(a), abs(b))):
                     return False
