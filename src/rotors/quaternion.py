@@ -176,9 +176,10 @@ def _evaluate(formula: _blocks.Formula, width: int, q: FloatArray, v: FloatArray
     """
     others = [] if v is None else [v]
     out = _blocks.apply(formula, width, [q, *others])
-    bad = ~np.isfinite(out).all(axis=-1)
-    if not bad.any():
+    if np.isfinite(out).all():  # the common case, one fast pass
         return out
+    with np.errstate(all="ignore"):  # row sums by BLAS: non-finite where a row is (or is huge)
+        bad = ~np.isfinite(out @ np.ones(width))
     _checks.require_finite(q[bad], "q")
     q_mantissa, _ = _checks.nonzero_rows(q[bad], "q", "quaternion, which is not invertible and is no rotation")
     if v is None:
