@@ -154,9 +154,9 @@ def pure(v: ArrayLike) -> FloatArray:
 
 
 #: The formulas run on q as given only while |q|^2 lies in this range, so that their largest
-#: intermediate products stay within a factor 2**8 of |v| (of 1, for the matrix); the rows of
+#: intermediate products stay within a factor 2**16 of |v| (of 1, for the matrix); the rows of
 #: any other q are first scaled by a power of two.
-_SAFE_NORM2 = (2.0**-8, 2.0**8)
+_SAFE_NORM2 = (2.0**-16, 2.0**16)
 
 
 def _guarded(norm2: float) -> float:
