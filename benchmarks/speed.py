@@ -34,7 +34,7 @@ def best_times(ours, theirs, repeat: int) -> tuple[float, float]:
 
 
 def cases(n: int, rng: np.random.Generator):
-    """Yield (name, rotors call, reference call, target ratio)."""
+    """Yield (name, rotors call, reference call, target ratio, name of the reference)."""
     q = rng.normal(size=(n, 4))
     p = rng.normal(size=(n, 4))
     v = rng.normal(size=(n, 3))

@@ -151,7 +151,7 @@ def test_to_matrix_acts_like_rotate():
 @given(axes, st.floats(-3 * np.pi, 3 * np.pi, allow_nan=False))
 def test_from_axis_angle_matches_scipy_up_to_sign_and_is_canonical(axis, angle):
     q = qt.from_axis_angle(axis, angle)
-    ref = scipy_rotation(np.r_[1.0, 0, 0, 0]) * Rotation.from_rotvec(axis / np.linalg.norm(axis) * angle)
+    ref = Rotation.from_rotvec(axis / np.linalg.norm(axis) * angle)
     ref_q = ref.as_quat(canonical=True, scalar_first=True)
     assert q[0] >= 0.0
     assert min(np.abs(q - ref_q).max(), np.abs(q + ref_q).max()) <= 1e-14

@@ -57,7 +57,7 @@ def apply(formula: Formula, width: int, rows: list[FloatArray], dtype: type = np
         try:
             result = formula(*scalars)
         except (ZeroDivisionError, OverflowError):
-            result = [np.nan] * (width * 8 // np.dtype(dtype).itemsize)  # width floats, as dtype
+            result = [np.nan] * width
         return np.array(result, dtype=dtype).view(np.float64).reshape(1, width)
     out = np.empty((n, width))
     columns_out = out.view(dtype)

@@ -4,8 +4,8 @@ Every public function converts its array arguments with one of these helpers, so
 wrong shape, a NaN or an infinity is reported as a :class:`ValueError` that names the
 argument, never turned into a silent wrong answer. The helpers never modify their input.
 
-Lengths are computed on rows scaled by a power of two (:func:`row_scaled`), which is exact, so
-that squaring neither overflows for components near 1e200 nor underflows near 1e-200.
+Lengths are computed on rows scaled by a power of two (:func:`row_scaled`), so that squaring
+neither overflows for components near 1e200 nor underflows near 1e-200.
 """
 
 from __future__ import annotations
@@ -102,10 +102,14 @@ def nonzero_quaternion(q: ArrayLike, name: str = "q") -> tuple[FloatArray, IntAr
     return nonzero_rows(quaternion(q, name), name, "quaternion, which is not invertible and is no rotation")
 
 
+def unit_rows(mantissa: FloatArray) -> FloatArray:
+    """Return the nonzero rows of a :func:`row_scaled` mantissa divided by their lengths."""
+    return mantissa / np.sqrt(np.einsum("...i,...i->...", mantissa, mantissa))[..., None]
+
+
 def unit_axis(axis: ArrayLike, name: str = "axis") -> FloatArray:
     """Return ``axis`` scaled to unit length, raising ValueError on a zero axis."""
-    mantissa, _ = nonzero_rows(vector(axis, name), name, "vector, which defines no rotation axis")
-    return mantissa / np.sqrt(np.einsum("...i,...i->...", mantissa, mantissa))[..., None]
+    return unit_rows(nonzero_rows(vector(axis, name), name, "vector, which defines no rotation axis")[0])
 
 
 def batch_shape(*shapes: tuple[int, ...], names: str) -> tuple[int, ...]:

@@ -115,8 +115,7 @@ def normalize(q: ArrayLike) -> FloatArray:
     >>> qt.normalize([0.0, 0.0, 3.0, 4.0])
     array([0. , 0. , 0.6, 0.8])
     """
-    mantissa, _ = _checks.nonzero_quaternion(q)
-    return mantissa / np.sqrt(np.einsum("...i,...i->...", mantissa, mantissa))[..., None]
+    return _checks.unit_rows(_checks.nonzero_quaternion(q)[0])
 
 
 def inverse(q: ArrayLike) -> FloatArray:
@@ -180,15 +179,14 @@ def _evaluate(formula: _blocks.Formula, width: int, q: FloatArray, v: FloatArray
         return out
     with np.errstate(all="ignore"):  # row sums by BLAS: non-finite where a row is (or is huge)
         bad = ~np.isfinite(out @ np.ones(width))
-    _checks.require_finite(q[bad], "q")
-    q_mantissa, _ = _checks.nonzero_rows(q[bad], "q", "quaternion, which is not invertible and is no rotation")
+    q_mantissa, _ = _checks.nonzero_quaternion(q[bad])  # names a NaN, an inf or a zero q
     if v is None:
-        out[bad] = _checks.finite_result(_blocks.apply(formula, width, [q_mantissa]), "the result")
-        return out
-    v_mantissa, v_exponent = _checks.row_scaled(_checks.require_finite(v[bad], "v"))
-    with np.errstate(over="ignore"):  # an overflow is reported just below
-        again = np.ldexp(_blocks.apply(formula, width, [q_mantissa, v_mantissa]), v_exponent[:, None])
-    out[bad] = _checks.finite_result(again, "the rotated vector")
+        again = _blocks.apply(formula, width, [q_mantissa])
+    else:
+        v_mantissa, v_exponent = _checks.row_scaled(_checks.require_finite(v[bad], "v"))
+        with np.errstate(over="ignore"):  # an overflow is reported just below
+            again = np.ldexp(_blocks.apply(formula, width, [q_mantissa, v_mantissa]), v_exponent[:, None])
+    out[bad] = _checks.finite_result(again, "the result")
     return out
 
 
