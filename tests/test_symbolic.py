@@ -171,3 +171,118 @@ def test_a_unit_quaternion_can_be_named_as_the_constraint():
     q = Quaternion(s0, *v)
     assert is_identity(q * q.conjugate(), Quaternion(1, 0, 0, 0), unit=[q])
     assert not is_identity(q * q.conjugate(), Quaternion(1, 0, 0, 0))
+
+
+# --- sides that are defined nowhere are refused -------------------------------------------------
+
+x = sp.Symbol("x", real=True)
+ZERO_ON_THE_CIRCLE = sp.sin(x) ** 2 + sp.cos(x) ** 2 - 1
+
+
+@pytest.mark.parametrize(
+    "lhs, rhs, unit, side",
+    [
+        ((1 - sp.cos(x) ** 2 - sp.sin(x) ** 2) / ZERO_ON_THE_CIRCLE, -1, (), "lhs"),
+        (-1, (1 - sp.cos(x) ** 2 - sp.sin(x) ** 2) / ZERO_ON_THE_CIRCLE, (), "rhs"),
+        (sp.sin(x) + 1 / ZERO_ON_THE_CIRCLE, sp.sin(x) + 1 / ZERO_ON_THE_CIRCLE, (), "lhs"),
+        (x / sp.sqrt(ZERO_ON_THE_CIRCLE), 0, (), "lhs"),
+        (sp.Matrix([x, 1 / (sp.cos(2 * x) - 2 * sp.cos(x) ** 2 + 1)]), sp.Matrix([x, 0]), (), "lhs"),
+        (1 / (k.dot(k) - 1), 0, (k,), "lhs"),
+        (sp.tan(x), sp.sin(x) / (sp.cos(x) ** 2 + sp.sin(x) ** 2 - 1), (), "rhs"),
+        (1 / (sp.exp(sp.I * x) - sp.cos(x) - sp.I * sp.sin(x)), 0, (), "lhs"),
+    ],
+    ids=["lhs", "rhs", "both", "under a root", "matrix entry", "unit vector", "quotient of sin", "exp(ix)"],
+)
+def test_a_side_with_a_denominator_that_is_zero_everywhere_is_refused(lhs, rhs, unit, side):
+    with pytest.raises(ValueError, match=rf"^{side} is undefined everywhere"):
+        is_identity(lhs, rhs, unit=unit)
+
+
+def test_the_refusal_names_the_denominator_in_the_callers_symbols():
+    with pytest.raises(ValueError, match=r"denominator sin\(x\)\*\*2 \+ cos\(x\)\*\*2 - 1 is zero"):
+        is_identity((1 - sp.cos(x) ** 2 - sp.sin(x) ** 2) / ZERO_ON_THE_CIRCLE, -1)
+
+
+def test_the_denominator_is_zero_only_with_the_constraint():
+    """1/(k.k - 1) is defined for a free k: then it is an ordinary rational function."""
+    assert is_identity(1 / (k.dot(k) - 1), (k.dot(k) + 1) / (k.dot(k) ** 2 - 1))
+    with pytest.raises(ValueError, match="undefined everywhere"):
+        is_identity(1 / (k.dot(k) - 1), (k.dot(k) + 1) / (k.dot(k) ** 2 - 1), unit=[k])
+
+
+@pytest.mark.parametrize(
+    "lhs, rhs, expected",
+    [
+        ((1 - sp.cos(x)) / sp.sin(x), sp.sin(x) / (1 + sp.cos(x)), True),  # tan(x/2) twice
+        ((1 - sp.cos(x)) / sp.sin(x), sp.sin(x) / (1 - sp.cos(x)), False),
+        (sp.tan(x) * sp.cos(x), sp.sin(x), True),  # undefined at pi/2 only
+        (1 / (1 + sp.cos(x)), (1 - sp.cos(x)) / sp.sin(x) ** 2, True),
+        (sp.sin(2 * x) / sp.sin(x), 2 * sp.cos(x), True),
+        (sp.sin(2 * x) / sp.sin(x), 2 * sp.cos(x) + sp.Rational(1, 10**45), False),
+    ],
+)
+def test_denominators_that_vanish_only_somewhere_are_still_decided(lhs, rhs, expected):
+    assert is_identity(lhs, rhs) is expected
+
+
+# --- what True and False mean ----------------------------------------------------------------------
+
+
+def _values_at(expr, point, digits=50):
+    import mpmath
+    with mpmath.workdps(digits):
+        return sp.lambdify(x, expr, modules="mpmath")(mpmath.mpf(point))
+
+
+def test_true_means_equal_wherever_both_sides_are_defined():
+    import mpmath
+    lhs, rhs = (1 - sp.cos(x)) / sp.sin(x), sp.sin(x) / (1 + sp.cos(x))
+    assert is_identity(lhs, rhs)
+    for point in mpmath.linspace(-3.1, 3.1, 40):  # no multiple of pi, where both are 0/0
+        assert abs(_values_at(lhs, point) - _values_at(rhs, point)) < mpmath.mpf(10) ** -45
+
+
+def test_false_inside_the_decided_class_means_there_is_a_point_where_the_sides_differ():
+    lhs, rhs = sp.sin(x) ** 2, sp.sin(x) ** 2 + sp.Rational(1, 10**45) * sp.cos(x)
+    assert is_identity(lhs, rhs) is False
+    assert (rhs - lhs).subs(x, 0) == sp.Rational(1, 10**45)  # they differ at x = 0, exactly
+
+
+def test_false_outside_the_decided_class_only_means_not_proved():
+    """sqrt(1 - sin^2 x) = |cos x| holds for every real x, yet the algebra cannot prove it."""
+    import mpmath
+    lhs, rhs = sp.sqrt(1 - sp.sin(x) ** 2), sp.Abs(sp.cos(x))
+    for point in mpmath.linspace(-10, 10, 101):
+        assert abs(_values_at(lhs, point) - _values_at(rhs, point)) < mpmath.mpf(10) ** -45
+    assert is_identity(lhs, rhs) is False
+
+
+def test_the_numerical_gate_runs_first_and_a_mismatch_skips_the_algebra(monkeypatch):
+    calls = []
+    original = symbolic._algebraically_zero_all
+    monkeypatch.setattr(symbolic, "_algebraically_zero_all", lambda p, u: calls.append(p) or original(p, u))
+    assert is_identity(z(a) * z(b), z(a - b)) is False  # wrong by O(1): the numbers say no
+    assert calls == []
+    assert is_identity(z(a) * z(b), z(a + b) + sp.Rational(1, 10**45) * sp.sin(a)) is False
+    assert len(calls) == 1  # agrees to 45 digits: only the algebra could say no
+    assert is_identity(z(a) * z(b), z(a + b)) is True
+    assert len(calls) == 2
+
+
+def test_the_sample_points_are_fixed():
+    """The same call gives the same numbers: the points come from a fixed seed."""
+    seen = []
+    original = sp.lambdify
+
+    def spy(*args, **kwargs):
+        func = original(*args, **kwargs)
+        return lambda *values: seen.append(values) or func(*values)
+
+    import unittest.mock
+    with unittest.mock.patch.object(symbolic.sp, "lambdify", spy):
+        is_identity(sp.sin(a) ** 2, 1 - sp.cos(a) ** 2)
+        first = list(seen)
+        seen.clear()
+        is_identity(sp.sin(a) ** 2, 1 - sp.cos(a) ** 2)
+    assert len(first) == symbolic._SAMPLES
+    assert seen == first

@@ -1,10 +1,20 @@
 r"""Machine-checked identities: :func:`is_identity` decides the book's theorems.
 
 Every theorem in the book is followed by a cell that asserts it with :func:`is_identity`. The
-checker must never accept a false identity, so it answers ``True`` only when two independent
-tests agree, and a ``True`` always rests on exact algebra, never on sampling alone:
+checker must never accept a false identity, so a ``True`` always rests on exact algebra, never
+on sampling alone. A call runs in three steps, in this order:
 
-1. **Exactly, by algebra.** Trigonometric functions of symbolic angles are expanded into sines
+0. **Refusals.** Sides that are not expressions, or that contain conditions, infinities or
+   undefined functions, raise ``ValueError``; so does a side with a denominator that is zero
+   wherever the constraints hold, such as :math:`(1 - \cos^2 x - \sin^2 x)/(\sin^2 x + \cos^2 x - 1)`.
+   Such a side is defined nowhere, and "equal wherever both sides are defined" would be vacuous.
+1. **Numerically, at a few fixed points.** Both sides are evaluated by mpmath with 60 digits
+   at three pseudo-random points (a fixed seed, so every run sees the same points; unit
+   vectors are placed on the sphere). If they differ there by more than about :math:`10^{-40}`
+   (relative), the points are evaluated again with 400 digits, for identities whose terms
+   cancel beyond 40 digits such as :math:`(x + 10^{30})^2 - 10^{60}`; a difference that
+   remains means ``False`` at once, without the algebra.
+2. **Exactly, by algebra.** Trigonometric functions of symbolic angles are expanded into sines
    and cosines of a few base angles, each ``cos`` and ``sin`` becomes a variable :math:`C, S`
    with :math:`C^2 + S^2 = 1`, the imaginary unit becomes a variable with :math:`i^2 = -1`, and
    each unit vector :math:`(k_1, \dots, k_n)` gets :math:`k_1^2 + \dots + k_n^2 = 1` (which also
@@ -12,17 +22,22 @@ tests agree, and a ``True`` always rests on exact algebra, never on sampling alo
    the difference of the two sides is then a polynomial, reduced modulo these relations. Their
    leading terms :math:`C^2, i^2, k_1^2` are pairwise coprime, so the relations already form a
    Gröbner basis: the remainder is a normal form, zero exactly when the difference vanishes for
-   all real values satisfying the constraints.
-2. **Numerically, at random points** that satisfy the constraints, evaluated with 60 digits by
-   mpmath: an independent check that catches a false identity even if step 1 had a bug. Where
-   the two sides cancel beyond those digits, as in :math:`(x + 10^{30})^2 - 10^{60}`, and the
-   algebra proves the identity, the points are evaluated again with 400 digits.
+   all real values satisfying the constraints. Only a zero remainder gives ``True``.
 
-The decision is complete for polynomials in the symbols, ``i``, and ``sin``/``cos``/``tan``/
-``exp(i·)`` of rational combinations of the angles. Other functions (``exp`` of a real
-argument, ``sqrt`` of a non-constant, ``Abs``, ...) are treated as independent unknowns: a
-``True`` is still a proof, while a ``False`` may then mean "not provable this way". A numerical
-constant that sympy cannot show to be zero counts as nonzero, for the same reason.
+What the answers mean:
+
+- ``True``: the two sides are equal at every real point (satisfying the constraints) where both
+  are defined. This is a proof, whatever the expressions.
+- ``False`` is a decision (the identity fails somewhere) for polynomials and quotients of
+  polynomials in the symbols, ``i``, and ``sin``/``cos`` of rational combinations of the angle
+  symbols, plus constants such as :math:`\pi/6` whose sine and cosine sympy evaluates exactly;
+  ``tan``, ``cot``, ``sec``, ``csc``, ``exp(i·)`` and hyperbolic functions are first rewritten
+  into that form. Outside this class ``False`` only means "not proved": other functions
+  (``exp`` of a real argument, ``sqrt`` of a non-constant, ``Abs``, ...) are treated as
+  independent unknowns, and ``sin``/``cos`` of an argument that is not such a combination
+  (``sin(a*b)``, ``sin(1)``) as a pair with only :math:`C^2 + S^2 = 1` between them, so :math:`\sqrt{1 - \sin^2 x}` against
+  :math:`|\cos x|`, a true identity, gives ``False``. A numerical constant that sympy cannot
+  show to be zero counts as nonzero, for the same reason.
 """
 
 from __future__ import annotations
@@ -151,16 +166,21 @@ def is_identity(lhs: object, rhs: object, *, unit: Iterable[object] = ()) -> boo
     Returns
     -------
     bool
-        ``True`` if the identity holds wherever both sides are defined (an exact proof);
-        ``False`` if it fails somewhere, or if it involves functions the algebra treats as
-        unknowns and cannot be shown.
+        ``True`` if the identity holds at every real point where both sides are defined (an
+        exact proof, for any expressions). ``False`` if it fails somewhere, which is decided for
+        polynomials and quotients of polynomials in the symbols, ``i``, and sines and cosines of
+        rational combinations of the angles; outside that class (``sqrt`` of a non-constant,
+        ``Abs``, ``exp`` of a real argument, ...) ``False`` only means "not proved". The
+        numerical check at three fixed pseudo-random points runs first, and a mismatch there
+        returns ``False`` without the algebra (see the module documentation).
 
     Raises
     ------
     ValueError
         If the sides have different shapes, are not sympy expressions, contain conditions,
         undefined functions, infinities or NaN, symbols with assumptions other than real, or a
-        unit vector is not made of distinct symbols.
+        unit vector is not made of distinct symbols; or if a side is undefined everywhere,
+        because one of its denominators is zero for all values that satisfy the constraints.
 
     Examples
     --------
@@ -176,6 +196,11 @@ def is_identity(lhs: object, rhs: object, *, unit: Iterable[object] = ()) -> boo
     False
     >>> symbolic.is_identity(k.dot(k), 1, unit=[k])
     True
+    >>> x = sp.Symbol("x", real=True)
+    >>> symbolic.is_identity((1 - sp.cos(x)) / sp.sin(x), sp.sin(x) / (1 + sp.cos(x)))
+    True
+    >>> symbolic.is_identity(sp.sqrt(1 - sp.sin(x)**2), sp.Abs(sp.cos(x)))  # true, not proved
+    False
     """
     left, right = _as_matrix(lhs, "lhs"), _as_matrix(rhs, "rhs")
     if left.shape != right.shape:
@@ -185,11 +210,39 @@ def is_identity(lhs: object, rhs: object, *, unit: Iterable[object] = ()) -> boo
     real.update({s: sp.Dummy(s.name, real=True) for comps in units for s in comps if s not in real})
     left, right = left.xreplace(real), right.xreplace(real)
     units = [tuple(real[s] for s in comps) for comps in units]
+    _check_defined(left, units, "lhs")
+    _check_defined(right, units, "rhs")
     pairs = list(zip(left, right))
     if _numerically_equal(pairs, units) or _numerically_equal(pairs, units, digits=_MORE_DIGITS):
         # (the second look: a true identity whose terms cancel beyond 40 digits)
         return _algebraically_zero_all(pairs, units)
     return False
+
+
+def _check_defined(side: sp.Matrix, units: list[tuple[sp.Symbol, ...]], name: str) -> None:
+    """Raise ValueError if a denominator of ``side`` is zero wherever the constraints hold.
+
+    Such a side is defined nowhere, so "equal wherever both sides are defined" would hold
+    vacuously: ``(1 - cos(x)**2 - sin(x)**2)/(sin(x)**2 + cos(x)**2 - 1)`` would equal anything.
+    Every base of a negative power (after ``tan``, ``sec``, ... become quotients of ``sin`` and
+    ``cos``) is reduced by the same algebra that decides identities.
+    """
+    for entry in side:
+        rewritten = _to_sin_cos(entry)
+        if rewritten.has(sp.zoo, sp.nan):  # a quotient that collapsed to 1/0 on rewriting
+            raise ValueError(f"{name} is undefined everywhere: it divides by zero ({_shown(entry)})")
+        powers = rewritten.atoms(sp.Pow)
+        for base in {p.base for p in powers if p.exp.is_negative}:
+            if _algebraically_zero(base, units):
+                raise ValueError(
+                    f"{name} is undefined everywhere: its denominator {_shown(base)} is zero "
+                    "for all values satisfying the constraints"
+                )
+
+
+def _shown(expr: sp.Expr) -> sp.Expr:
+    """``expr`` with the checker's real dummies printed under the caller's symbol names."""
+    return expr.xreplace({d: sp.Symbol(d.name) for d in expr.atoms(sp.Dummy)})
 
 
 def _algebraically_zero_all(pairs: list[tuple[sp.Expr, sp.Expr]], units: list[tuple[sp.Symbol, ...]]) -> bool:
