@@ -1,26 +1,157 @@
-"""The figures draw what the package computes."""
+"""The figures draw what the package computes, and what the chapter says they draw."""
 
 import numpy as np
 import pytest
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
 
 from rotors import planar, plotting
+
+FIGURES = {
+    "wrapped_angle": lambda: plotting.wrapped_angle(np.linspace(0, 6 * np.pi, 400)),
+    "unit_circle": plotting.unit_circle,
+    "rotor_product": lambda: plotting.rotor_product(np.pi / 6, np.pi / 3),
+}
 
 
 def arrow_tips(ax):
     return [complex(*a.xy) for a in ax.texts if hasattr(a, "xy") and a.arrow_patch is not None]
 
 
-def test_unit_circle_marks_the_four_quarter_turns_on_the_circle():
-    fig = plotting.unit_circle()
+def line(ax, gid):
+    (found,) = [ln for ln in ax.get_lines() if ln.get_gid() == gid]
+    return found
+
+
+def labels(ax):
+    return [t for t in ax.texts if t.get_text() and getattr(t, "arrow_patch", None) is None]
+
+
+def extents(fig, artists):
+    FigureCanvasAgg(fig).draw()
+    renderer = fig.canvas.get_renderer()
+    return [a.get_window_extent(renderer) for a in artists]
+
+
+# --- every figure --------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", FIGURES)
+def test_figures_have_an_opaque_light_face_for_the_dark_theme(name):
+    fig = FIGURES[name]()
     assert isinstance(fig, Figure)
+    for rgba in (fig.get_facecolor(), fig.axes[0].get_facecolor()):
+        assert rgba[3] == 1.0, "a transparent face would put dark text on the dark page"
+        assert min(rgba[:3]) > 0.9
+
+
+@pytest.mark.parametrize("name", FIGURES)
+def test_labels_stay_inside_the_axes_and_do_not_overlap(name):
+    fig = FIGURES[name]()
     ax = fig.axes[0]
-    labels = [t.get_text() for t in ax.texts if t.get_text()]
+    texts = labels(ax)
+    boxes = extents(fig, texts + [ax])
+    frame = boxes.pop()
+    for text, box in zip(texts, boxes):
+        assert frame.x0 <= box.x0 and box.x1 <= frame.x1, f"{text.get_text()!r} leaves the axes"
+        assert frame.y0 <= box.y0 and box.y1 <= frame.y1, f"{text.get_text()!r} leaves the axes"
+    for i in range(len(boxes)):
+        for j in range(i):
+            assert not boxes[i].overlaps(boxes[j]), (texts[i].get_text(), texts[j].get_text())
+
+
+# --- figure 1.1: the wrapped reading and np.unwrap of it -------------------------------------------
+
+
+def test_wrapped_reading_is_planar_angle_broken_at_every_jump():
+    motion = np.linspace(0, 4 * np.pi, 300)
+    ax = plotting.wrapped_angle(motion).axes[0]
+    reading = line(ax, "reading").get_ydata()
+    shown = reading[~np.isnan(reading)]
+    np.testing.assert_array_equal(shown, np.degrees(planar.angle(planar.rotor(motion))))
+    assert shown.min() > -180 and shown.max() <= 180
+    # a solid line, broken (NaN) at each of the two jumps, never joined across one
+    assert np.count_nonzero(np.isnan(reading)) == 2
+    steps = np.diff(reading)
+    assert np.nanmax(np.abs(steps)) < 5
+    assert line(ax, "reading").get_marker() in ("None", "", None)
+
+
+def test_unwrapped_line_is_np_unwrap_of_the_reading_not_the_true_motion():
+    # a motion that starts at three half turns: the first reading is 180 degrees, and unwrap
+    # starts there, a full turn below the truth
+    motion = np.linspace(3 * np.pi, 7 * np.pi, 300)
+    ax = plotting.wrapped_angle(motion).axes[0]
+    unwrapped = line(ax, "unwrapped").get_ydata()
+    expected = np.degrees(np.unwrap(planar.angle(planar.rotor(motion))))
+    np.testing.assert_allclose(unwrapped, expected, atol=1e-9)
+    np.testing.assert_allclose(np.degrees(motion) - unwrapped, 360.0, atol=1e-9)
+
+
+def test_angle_axis_is_ticked_at_multiples_of_180_with_dashed_edges():
+    ax = plotting.wrapped_angle(np.linspace(0, 6 * np.pi, 400)).axes[0]
+    ticks = ax.get_yticks()
+    np.testing.assert_array_equal(ticks, 180.0 * np.arange(-1, 7))
+    assert [t.get_text() for t in ax.get_yticklabels()][:3] == ["−180°", "0°", "180°"]
+    edges = [ln for ln in ax.get_lines() if ln.get_gid() == "edge"]
+    assert sorted(ln.get_ydata()[0] for ln in edges) == [-180.0, 180.0]
+    assert all(ln.get_linestyle() == "--" for ln in edges)
+
+
+# --- figure 1.2: the unit circle ------------------------------------------------------------------
+
+
+def test_unit_circle_marks_the_four_quarter_turns_on_the_circle():
+    ax = plotting.unit_circle().axes[0]
+    texts = [t.get_text() for t in labels(ax)]
     for text in ("0°: 1 + 0i", "90°: 0 + 1i", "180°: −1 + 0i", "270°: 0 − 1i"):
-        assert text in labels
-    points = next(line for line in ax.get_lines() if line.get_marker() == "o")
+        assert text in texts
+    points = line(ax, "marks")
     np.testing.assert_allclose(points.get_xdata() + 1j * points.get_ydata(),
                                planar.rotor(np.radians([0, 90, 180, 270])), atol=1e-15)
+
+
+@pytest.mark.parametrize("degrees", [35.0, 120.0, -50.0])
+def test_example_arrow_is_at_plus_theta_with_its_legs_and_arc(degrees):
+    theta = np.radians(degrees)
+    ax = plotting.unit_circle(example_degrees=degrees).axes[0]
+    (tip,) = [t for t in arrow_tips(ax) if abs(abs(t) - 1) < 1e-12]
+    np.testing.assert_allclose(tip, np.cos(theta) + 1j * np.sin(theta), atol=1e-15)
+    cos_leg, sin_leg = line(ax, "cos leg"), line(ax, "sin leg")
+    # the cosine leg lies on the real axis, from 0, with (signed) length cos(theta)
+    np.testing.assert_allclose(cos_leg.get_ydata(), [0.0, 0.0], atol=0)
+    np.testing.assert_allclose(cos_leg.get_xdata(), [0.0, np.cos(theta)], atol=1e-15)
+    # the sine leg is vertical, from the end of the cosine leg up (or down) to the tip
+    np.testing.assert_allclose(sin_leg.get_xdata(), [np.cos(theta)] * 2, atol=1e-15)
+    np.testing.assert_allclose(sin_leg.get_ydata(), [0.0, np.sin(theta)], atol=1e-15)
+    arc = line(ax, "arc")
+    z = arc.get_xdata() + 1j * arc.get_ydata()
+    np.testing.assert_allclose(np.angle(z[[0, -1]]), [0.0, theta], atol=1e-12)
+    assert [t.get_text() for t in labels(ax) if t.get_gid() == "arc label"] == [r"$\theta$"]
+
+
+def test_no_line_is_hidden_under_a_leg():
+    ax = plotting.unit_circle().axes[0]
+    legs = {"cos leg", "sin leg"}
+    paths = [(tuple(ln.get_xdata()), tuple(ln.get_ydata())) for ln in ax.get_lines() if len(ln.get_xdata())]
+    for gid in legs:
+        leg = line(ax, gid)
+        assert paths.count((tuple(leg.get_xdata()), tuple(leg.get_ydata()))) == 1
+
+
+def test_quarter_turn_labels_do_not_sit_on_the_axes():
+    fig = plotting.unit_circle()
+    ax = fig.axes[0]
+    texts = [t for t in labels(ax) if "°:" in t.get_text()]
+    boxes = extents(fig, texts)
+    origin = ax.transData.transform((0.0, 0.0))
+    for text, box in zip(texts, boxes):
+        assert not box.y0 < origin[1] < box.y1, f"{text.get_text()!r} sits on the real axis"
+        assert not box.x0 < origin[0] < box.x1, f"{text.get_text()!r} sits on the imaginary axis"
+
+
+# --- figure 1.3: the product of two rotors --------------------------------------------------------
 
 
 @pytest.mark.parametrize("theta1, theta2", [(np.pi / 6, np.pi / 3), (2.5, 1.5), (-0.3, 0.1)])
@@ -30,9 +161,20 @@ def test_rotor_product_arrow_lands_at_the_sum_of_the_angles(theta1, theta2):
     np.testing.assert_allclose([p, q, pq], planar.rotor([theta1, theta2, theta1 + theta2]), atol=1e-15)
 
 
-def test_wrapped_angle_shows_the_jump_and_its_repair():
-    motion = np.linspace(0, 4 * np.pi, 300)
-    ax = plotting.wrapped_angle(motion).axes[0]
-    wrapped, unwrapped = ax.get_lines()
-    assert np.max(np.abs(np.diff(wrapped.get_ydata()))) > 300
-    np.testing.assert_allclose(unwrapped.get_ydata(), np.degrees(motion), atol=1e-10)
+@pytest.mark.parametrize("theta1, theta2", [(np.pi / 6, np.pi / 3), (2.5, 1.5), (-0.3, 0.1)])
+def test_the_second_arc_runs_from_theta1_to_theta1_plus_theta2(theta1, theta2):
+    ax = plotting.rotor_product(theta1, theta2).axes[0]
+    first, second = [ln for ln in ax.get_lines() if ln.get_gid() == "arc"]
+    for arc, (start, stop) in ((first, (0.0, theta1)), (second, (theta1, theta1 + theta2))):
+        z = arc.get_xdata() + 1j * arc.get_ydata()
+        angles = np.unwrap(np.angle(z))
+        np.testing.assert_allclose(angles[[0, -1]] - angles[0] + start, [start, stop], atol=1e-12)
+        assert abs(np.angle(z[0] / planar.rotor(start))) < 1e-12
+    assert abs(second.get_xdata()[0] + 1j * second.get_ydata()[0]) > abs(first.get_xdata()[0])
+
+
+def test_the_arcs_are_labelled_with_the_angle_of_p_and_the_turn_of_q():
+    ax = plotting.rotor_product(np.pi / 6, np.pi / 3).axes[0]
+    assert [t.get_text() for t in labels(ax) if t.get_gid() == "arc label"] == ["30°", "+60°"]
+    ax = plotting.rotor_product(np.radians(100), np.radians(-40)).axes[0]
+    assert [t.get_text() for t in labels(ax) if t.get_gid() == "arc label"] == ["100°", "−40°"]
