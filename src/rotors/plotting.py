@@ -185,7 +185,7 @@ def wrapped_angle(theta: ArrayLike) -> Figure:
     jumps = np.flatnonzero(np.abs(np.diff(reading)) > 180.0)
     broken = np.insert(broken, jumps + 1, np.nan)  # a gap instead of a vertical connector
     step = np.insert(np.arange(motion.size, dtype=float), jumps + 1, np.nan)
-    fig, ax = _figure(6.4, 3.4)
+    fig, ax = _figure(5.4, 3.3)
     ax.plot(np.arange(motion.size), unwrapped, color="C0", lw=3.5, alpha=0.55, gid="unwrapped",
             label="np.unwrap(reading)")
     ax.plot(step, broken, color="C3", lw=1.6, gid="reading", label="reading, in (−180°, 180°]")
