@@ -4,17 +4,17 @@ Every theorem in the book is followed by a cell that asserts it with :func:`is_i
 checker must never accept a false identity, so a ``True`` always rests on exact algebra, never
 on sampling alone. A call runs in three steps, in this order:
 
-0. **Refusals.** Sides that are not expressions, or that contain conditions, infinities or
+1. **Refusals.** Sides that are not expressions, or that contain conditions, infinities or
    undefined functions, raise ``ValueError``; so does a side with a denominator that is zero
    wherever the constraints hold, such as :math:`(1 - \cos^2 x - \sin^2 x)/(\sin^2 x + \cos^2 x - 1)`.
    Such a side is defined nowhere, and "equal wherever both sides are defined" would be vacuous.
-1. **Numerically, at a few fixed points.** Both sides are evaluated by mpmath with 60 digits
+2. **Numerically, at a few fixed points.** Both sides are evaluated by mpmath with 60 digits
    at three pseudo-random points (a fixed seed, so every run sees the same points; unit
    vectors are placed on the sphere). If they differ there by more than about :math:`10^{-40}`
    (relative), the points are evaluated again with 400 digits, for identities whose terms
    cancel beyond 40 digits such as :math:`(x + 10^{30})^2 - 10^{60}`; a difference that
    remains means ``False`` at once, without the algebra.
-2. **Exactly, by algebra.** Trigonometric functions of symbolic angles are expanded into sines
+3. **Exactly, by algebra.** Trigonometric functions of symbolic angles are expanded into sines
    and cosines of a few base angles, each ``cos`` and ``sin`` becomes a variable :math:`C, S`
    with :math:`C^2 + S^2 = 1`, the imaginary unit becomes a variable with :math:`i^2 = -1`, and
    each unit vector :math:`(k_1, \dots, k_n)` gets :math:`k_1^2 + \dots + k_n^2 = 1` (which also
@@ -31,12 +31,13 @@ What the answers mean:
 - ``False`` is a decision (the identity fails somewhere) for polynomials and quotients of
   polynomials in the symbols, ``i``, and ``sin``/``cos`` of rational combinations of the angle
   symbols, plus constants such as :math:`\pi/6` whose sine and cosine sympy evaluates exactly;
-  ``tan``, ``cot``, ``sec``, ``csc``, ``exp(i·)`` and hyperbolic functions are first rewritten
-  into that form. Outside this class ``False`` only means "not proved": other functions
-  (``exp`` of a real argument, ``sqrt`` of a non-constant, ``Abs``, ...) are treated as
-  independent unknowns, and ``sin``/``cos`` of an argument that is not such a combination
-  (``sin(a*b)``, ``sin(1)``) as a pair with only :math:`C^2 + S^2 = 1` between them, so :math:`\sqrt{1 - \sin^2 x}` against
-  :math:`|\cos x|`, a true identity, gives ``False``. A numerical constant that sympy cannot
+  ``tan``, ``cot``, ``sec``, ``csc`` and ``exp(i·)`` are first rewritten into that form.
+  Outside this class ``False`` only means "not proved": other functions (``exp`` of a real
+  argument, hence also ``sinh`` and ``cosh``, ``sqrt`` of a non-constant, ``Abs``, ...) are
+  treated as independent unknowns, and ``sin``/``cos`` of an argument that is not such a
+  combination (``sin(a*b)``, ``sin(1)``) as a pair with only :math:`C^2 + S^2 = 1` between
+  them. So :math:`\sqrt{1 - \sin^2 x}` against :math:`|\cos x|`, a true identity, gives
+  ``False``. A numerical constant that sympy cannot
   show to be zero counts as nonzero, for the same reason.
 """
 
