@@ -1,13 +1,15 @@
 # Rotors: two commands do everything on a fresh machine (see README.md).
 #   make book   build the HTML book into _build/html, every chapter executed
 #   make test   run the whole test suite
+#   make mutants  mutation testing of src/rotors against the fast tests; prints the score
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+# The build flags: tests/conftest.py reads this line, so the tests build the book exactly so.
 JB_FLAGS := --all -W -n --keep-going --builder html
 
-.PHONY: book test notebooks lab bench clean venv
+.PHONY: book test notebooks lab bench mutants clean venv
 
 venv: $(STAMP)
 
@@ -35,5 +37,15 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/speed.py
 	$(BIN)/python benchmarks/proofs.py
 
+# mutmut keeps its results in mutants/ and re-tests only what changed since the last run;
+# `rm -rf mutants` for a run from scratch (about 10 minutes on 2 cores).
+mutants: $(STAMP)
+	HYPOTHESIS_PROFILE=mutants $(BIN)/mutmut run --max-children $(MUTANT_JOBS) > mutants.log 2>&1 \
+		|| { tail -30 mutants.log; exit 1; }
+	$(BIN)/python tests/mutation_score.py --min $(MUTANT_MIN)
+
+MUTANT_JOBS ?= 2
+MUTANT_MIN  ?= 95
+
 clean:
-	rm -rf _build notebooks .pytest_cache
+	rm -rf _build notebooks .pytest_cache mutants mutants.log

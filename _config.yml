@@ -11,6 +11,7 @@ exclude_patterns:
   - "**/.*"
   - "**.ipynb_checkpoints"
   - notebooks
+  - mutants
   - README.md
   - tests
   - benchmarks

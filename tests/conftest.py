@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import os
+import re
+import shlex
 import subprocess
 import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
-
-import os
 
 import pytest
 import yaml
@@ -18,7 +19,10 @@ from hypothesis import settings
 # the examples are derandomized, so a run is reproducible and cannot fail by luck of the draw.
 settings.register_profile("dev", deadline=None)
 settings.register_profile("ci", deadline=None, derandomize=True, max_examples=200)
-settings.load_profile("ci" if os.environ.get("CI") else "dev")
+# `make mutants`: the same examples for every mutant, and no example database carried between
+# mutants, so a mutant's verdict does not depend on the order in which they ran.
+settings.register_profile("mutants", deadline=None, derandomize=True, database=None)
+settings.load_profile("ci" if os.environ.get("CI") else os.environ.get("HYPOTHESIS_PROFILE", "dev"))
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -42,7 +46,16 @@ def toc_files() -> list[str]:
 
 
 def chapter_sources() -> list[Path]:
-    return [ROOT / f"{name}.md" for name in toc_files() if name.startswith("chapters/")]
+    return [ROOT / f"{name}.md" for name in toc_files() if re.match(r"chapters/\d\d_", name)]
+
+
+def makefile_build_flags() -> list[str]:
+    """The flags `make book` passes to jupyter-book: the Makefile's JB_FLAGS line, the one source."""
+    text = (ROOT / "Makefile").read_text(encoding="utf-8")
+    lines = re.findall(r"^JB_FLAGS\s*:?=(.*)$", text, flags=re.M)
+    if len(lines) != 1:
+        raise RuntimeError(f"the Makefile must define JB_FLAGS exactly once, found {len(lines)}")
+    return shlex.split(lines[0])
 
 
 @pytest.fixture(scope="session")
@@ -50,8 +63,7 @@ def book(tmp_path_factory: pytest.TempPathFactory) -> Book:
     """Build the whole book once, as `make book` does, with every chapter executed."""
     out = tmp_path_factory.mktemp("book")
     jupyter_book = Path(sys.executable).with_name("jupyter-book")
-    cmd = [str(jupyter_book), "build", str(ROOT), "--path-output", str(out),
-           "--all", "-W", "-n", "--keep-going", "--builder", "html"]
+    cmd = [str(jupyter_book), "build", str(ROOT), "--path-output", str(out), *makefile_build_flags()]
     start = time.perf_counter()
     proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
     seconds = time.perf_counter() - start

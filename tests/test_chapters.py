@@ -1,33 +1,240 @@
-"""Each chapter runs as a notebook in a fresh kernel, and follows the book's chapter layout."""
+"""Each chapter follows the book's chapter rules, and every theorem in it is really proved.
+
+The rules (see the chapter rules of the project): a labelled title, learning objectives, an
+overview, one imports cell, exercises last with hidden solutions; every ``{prf:theorem}`` has a
+label and a ``{prf:proof}``, and the first code cell after it asserts the theorem with
+``symbolic.is_identity`` on two different sides; every ``is_identity`` call is asserted (or is
+the displayed last expression of its cell, after an assert of the same call); each chapter
+shows at least one near miss rejected.
+
+The cells are read with :mod:`ast`, never with regular expressions, so a commented-out assert,
+an assert under ``if False:`` or a call whose result is thrown away is seen for what it is. What
+parsing cannot see, SymPy's automatic rewriting while the sides are built (``cos(-t)`` becomes
+``cos(t)``), and whether a call site runs at all, is checked by executing each chapter once in
+this process with ``is_identity`` wrapped to record its calls.
+"""
 
 from __future__ import annotations
 
+import ast
+import io
 import re
+import subprocess
+import sys
+import tokenize
+from dataclasses import dataclass, field
+from pathlib import Path
 
 import jupytext
 import nbclient
 import pytest
+import sympy as sp
+from sympy.algebras.quaternion import Quaternion
 
 from .conftest import ROOT, chapter_sources
 
 CHAPTERS = chapter_sources()
 IDS = [p.stem for p in CHAPTERS]
+CHECKER = "is_identity"
+
+#: An opening directive fence, ```{name} or :::{name}, with its argument.
+DIRECTIVE = re.compile(r"^(`{3,}|:{3,})\{([\w:-]+)\}[^\n]*$", flags=re.M)
 
 
 def code_cells(nb):
     return [c for c in nb.cells if c.cell_type == "code"]
 
 
-@pytest.mark.notebooks
-@pytest.mark.parametrize("path", CHAPTERS, ids=IDS)
-def test_chapter_executes_in_a_fresh_kernel(path):
+# --- reading a chapter -------------------------------------------------------------------------
+
+
+@dataclass
+class Theorem:
+    label: str | None
+    has_proof: bool = False
+    cell: int | None = None  # index (among code cells) of the first code cell after it
+
+
+@dataclass
+class Chapter:
+    path: Path
+    cells: list[str]  # sources of the code cells, in order
+    theorems: list[Theorem] = field(default_factory=list)
+    solution_cells: set[int] = field(default_factory=set)
+    exercises: int = 0
+    dropdown_solutions: int = 0
+
+    @property
+    def proof_cells(self) -> set[int]:
+        return {t.cell for t in self.theorems if t.cell is not None}
+
+
+def directive_label(text: str, start: int) -> str | None:
+    """The ``:label:`` option of the directive whose opening line starts at ``start``."""
+    for line in text[start:].splitlines()[1:]:
+        if not line.startswith(":"):
+            return None
+        match = re.match(r":label:\s*(\S+)", line)
+        if match:
+            return match.group(1)
+    return None
+
+
+def read_chapter(path: Path) -> Chapter:
+    """The code cells of a chapter and where its theorems, proofs and solutions are."""
     nb = jupytext.read(path)
-    client = nbclient.NotebookClient(nb, kernel_name="python3", timeout=120, resources={"metadata": {"path": str(ROOT)}})
-    client.execute()  # raises CellExecutionError on the first failing cell
-    errors = [o for c in code_cells(nb) for o in c.outputs if o.output_type == "error"]
-    assert errors == []
-    stderr = [o for c in code_cells(nb) for o in c.outputs if o.get("name") == "stderr"]
-    assert stderr == [], "cells must not write warnings or errors to stderr"
+    chapter = Chapter(path, [c.source for c in code_cells(nb)])
+    n_code = 0
+    in_solution = False
+    open_theorems: list[Theorem] = []  # stated, waiting for their first code cell
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            for theorem in open_theorems:
+                theorem.cell = n_code
+            open_theorems = []
+            if in_solution:
+                chapter.solution_cells.add(n_code)
+            n_code += 1
+            continue
+        text = cell.source
+        for match in DIRECTIVE.finditer(text):
+            name = match.group(2)
+            if name == "prf:theorem":
+                theorem = Theorem(directive_label(text, match.start()))
+                chapter.theorems.append(theorem)
+                open_theorems.append(theorem)
+            elif name == "prf:proof":
+                for theorem in open_theorems:
+                    theorem.has_proof = True
+            elif name == "exercise":
+                chapter.exercises += 1
+            elif name in ("solution", "solution-start"):
+                options = text[match.end():].split("\n\n", 1)[0]
+                chapter.dropdown_solutions += bool(re.search(r"^:class:\s*dropdown\s*$", options, flags=re.M))
+                in_solution = name == "solution-start"
+            elif name == "solution-end":
+                in_solution = False
+    return chapter
+
+
+def python_source(cell: str) -> str:
+    """The cell as plain Python: IPython magics and shell escapes become ``pass`` (same lines)."""
+    lines = cell.splitlines()
+    if lines and lines[0].startswith("%%"):
+        lines[0] = "pass"
+    out = []
+    for line in lines:
+        stripped = line.lstrip()
+        indent = line[: len(line) - len(stripped)]
+        out.append(indent + "pass" if stripped.startswith(("%", "!")) else line)
+    return "\n".join(out)
+
+
+def is_checker_call(node: ast.AST) -> bool:
+    if not isinstance(node, ast.Call):
+        return False
+    func = node.func
+    return (isinstance(func, ast.Attribute) and func.attr == CHECKER) or (
+        isinstance(func, ast.Name) and func.id == CHECKER
+    )
+
+
+def sides(call: ast.Call) -> tuple[ast.AST, ast.AST] | None:
+    """The two side expressions of an ``is_identity`` call, positional or by keyword."""
+    args = list(call.args[:2])
+    keywords = {k.arg: k.value for k in call.keywords}
+    for name in ("lhs", "rhs")[len(args):]:
+        if name in keywords:
+            args.append(keywords[name])
+    return tuple(args) if len(args) == 2 else None
+
+
+def asserted_call(test: ast.AST) -> tuple[ast.Call, bool] | None:
+    """``(call, positive)`` if an assert's test is ``is_identity(...)`` or ``not is_identity(...)``."""
+    positive = True
+    if isinstance(test, ast.UnaryOp) and isinstance(test.op, ast.Not):
+        test, positive = test.operand, False
+    return (test, positive) if is_checker_call(test) else None
+
+
+def asserted_calls(test: ast.AST) -> list[tuple[ast.Call, bool]]:
+    """The checker calls an assert statement's test really asserts: the call itself, its
+    negation, or every element of ``all(... for ...)`` / ``all([...])``."""
+    direct = asserted_call(test)
+    if direct:
+        return [direct]
+    if (isinstance(test, ast.Call) and isinstance(test.func, ast.Name) and test.func.id == "all"
+            and len(test.args) == 1 and not test.keywords):
+        arg = test.args[0]
+        elements = [arg.elt] if isinstance(arg, (ast.GeneratorExp, ast.ListComp)) else (
+            arg.elts if isinstance(arg, (ast.List, ast.Tuple)) else [])
+        found = [asserted_call(e) for e in elements]
+        if found and all(found):
+            return found
+    return []
+
+
+def asserting_statements(body: list[ast.stmt]) -> list[ast.Assert]:
+    """Assert statements that run whenever the cell runs: at top level, or in for/with bodies."""
+    found = []
+    for stmt in body:
+        if isinstance(stmt, ast.Assert):
+            found.append(stmt)
+        elif isinstance(stmt, (ast.For, ast.With)):
+            found += asserting_statements(stmt.body)
+    return found
+
+
+@dataclass
+class CellReport:
+    calls: list[ast.Call]  # every is_identity call in the cell
+    problems: list[str]
+    theorem_asserts: int  # top-level positive asserts on two different side expressions
+    near_misses: int  # top-level `assert not is_identity(...)`
+
+
+def check_cell(source: str) -> CellReport:
+    """Apply the assert rules to one code cell."""
+    code = python_source(source)
+    tree = ast.parse(code)
+    problems = []
+    calls = [n for n in ast.walk(tree) if is_checker_call(n)]
+    called = {id(n.func) for n in calls}
+    for node in ast.walk(tree):
+        name = node.attr if isinstance(node, ast.Attribute) else node.id if isinstance(node, ast.Name) else None
+        if name == CHECKER and id(node) not in called and not isinstance(getattr(node, "ctx", None), ast.Store):
+            problems.append(f"line {node.lineno}: {CHECKER} is used other than by calling it")
+    for tok in tokenize.generate_tokens(io.StringIO(code).readline):
+        if tok.type == tokenize.COMMENT and re.search(rf"{CHECKER}\s*\(", tok.string):
+            problems.append(f"line {tok.start[0]}: a call of {CHECKER} in a comment: {tok.string.strip()}")
+
+    covered: set[int] = set()
+    asserted_dumps: set[str] = set()
+    for stmt in asserting_statements(tree.body):
+        for call, _ in asserted_calls(stmt.test):
+            covered.add(id(call))
+            asserted_dumps.add(ast.dump(call))
+    theorem_asserts = near_misses = 0
+    for stmt in tree.body:
+        if isinstance(stmt, ast.Assert) and asserted_call(stmt.test):
+            call, positive = asserted_call(stmt.test)
+            pair = sides(call)
+            if positive and pair and ast.dump(pair[0]) != ast.dump(pair[1]):
+                theorem_asserts += 1
+            near_misses += not positive
+    last = tree.body[-1] if tree.body else None
+    if isinstance(last, ast.Expr):
+        shown = last.value.elts if isinstance(last.value, ast.Tuple) else [last.value]
+        for value in shown:
+            if is_checker_call(value) and ast.dump(value) in asserted_dumps:
+                covered.add(id(value))
+    for call in calls:
+        if id(call) not in covered:
+            problems.append(f"line {call.lineno}: {ast.unparse(call)} is not asserted")
+    return CellReport(calls, problems, theorem_asserts, near_misses)
+
+
+# --- the layout --------------------------------------------------------------------------------
 
 
 @pytest.mark.parametrize("path", CHAPTERS, ids=IDS)
@@ -43,34 +250,159 @@ def test_chapter_layout(path):
     headings = re.findall(r"^## (.+)$", body, flags=re.M)
     assert any("Learning objectives" in h for h in headings)
     assert any("Overview" in h for h in headings)
+    assert any("Summary" in h for h in headings)
     assert "Exercises" in headings[-1], "exercises close the chapter"
 
 
 @pytest.mark.parametrize("path", CHAPTERS, ids=IDS)
-def test_one_imports_cell_and_no_stored_outputs(path):
-    nb = jupytext.read(path)
-    cells = code_cells(nb)
-    importing = [i for i, c in enumerate(cells) if re.search(r"^\s*(import|from)\s", c.source, flags=re.M)]
+def test_one_imports_cell(path):
+    cells = read_chapter(path).cells
+    importing = []
+    for i, source in enumerate(cells):
+        tree = ast.parse(python_source(source))
+        if any(isinstance(node, (ast.Import, ast.ImportFrom)) for node in ast.walk(tree)):
+            importing.append(i)
     assert importing == [0], "all imports live in the first code cell"
-    assert all(not c.get("outputs") for c in cells)
 
 
 @pytest.mark.parametrize("path", CHAPTERS, ids=IDS)
-def test_every_theorem_is_followed_by_an_asserting_proof_cell(path):
-    text = path.read_text(encoding="utf-8")
-    theorems = [m.start() for m in re.finditer(r"^```\{prf:theorem\}", text, flags=re.M)]
-    assert theorems, "a chapter states at least one theorem"
-    for start in theorems:
-        label = re.search(r":label:\s*(\S+)", text[start:]).group(1)
-        cell = re.search(r"^```\{code-cell\}[^\n]*\n(.*?)^```", text[start:], flags=re.M | re.S)
-        assert cell, f"no code cell after theorem {label}"
-        assert re.search(r"assert\s+symbolic\.is_identity\(", cell.group(1)), f"theorem {label} is not asserted"
+def test_exercises_come_with_hidden_solutions(path):
+    chapter = read_chapter(path)
+    assert chapter.exercises >= 4, "a chapter has at least four exercises"
+    assert chapter.dropdown_solutions == chapter.exercises, "each exercise has a solution with :class: dropdown"
+
+
+def test_no_chapter_is_a_stored_notebook():
+    """Chapters are MyST Markdown (no outputs); an .ipynb beside them would be built instead or stale."""
+    assert not list((ROOT / "chapters").glob("*.ipynb")), "a notebook in chapters/"
+    try:
+        tracked = subprocess.run(["git", "ls-files", "*.ipynb"], cwd=ROOT, capture_output=True, text=True, check=True)
+    except (OSError, subprocess.CalledProcessError):
+        pytest.skip("not a git checkout")
+    assert tracked.stdout.split() == [], "no .ipynb is tracked: chapters are MyST Markdown"
+    for path in CHAPTERS:
+        assert path.is_file(), f"the toc lists {path.relative_to(ROOT)}, which does not exist"
+
+
+# --- theorems and asserts ----------------------------------------------------------------------
 
 
 @pytest.mark.parametrize("path", CHAPTERS, ids=IDS)
-def test_solutions_are_hidden(path):
-    text = path.read_text(encoding="utf-8")
-    exercises = re.findall(r"^```\{exercise\}", text, flags=re.M)
-    solutions = re.findall(r"^```\{solution(?:-start)?\}[^\n]*\n(?::label:[^\n]*\n)?:class: dropdown", text, flags=re.M)
-    assert len(exercises) >= 3
-    assert len(solutions) == len(exercises)
+def test_every_theorem_is_labelled_proved_and_asserted(path):
+    chapter = read_chapter(path)
+    assert chapter.theorems, "a chapter states at least one theorem"
+    by_cell: dict[int, list[str]] = {}
+    for theorem in chapter.theorems:
+        name = theorem.label or "(unlabelled)"
+        assert theorem.label, "every theorem has a :label:"
+        assert theorem.has_proof, f"theorem {name} has no {{prf:proof}} before its code cell"
+        assert theorem.cell is not None, f"no code cell after theorem {name}"
+        by_cell.setdefault(theorem.cell, []).append(name)
+    for index, names in by_cell.items():
+        report = check_cell(chapter.cells[index])
+        assert report.theorem_asserts >= len(names), (
+            f"the first code cell after {', '.join(names)} needs a top-level "
+            f"`assert symbolic.{CHECKER}(lhs, rhs)` on two different sides for each theorem:\n"
+            f"{chapter.cells[index]}")
+
+
+@pytest.mark.parametrize("path", CHAPTERS, ids=IDS)
+def test_every_identity_check_is_asserted(path):
+    problems = []
+    for index, source in enumerate(read_chapter(path).cells):
+        problems += [f"code cell {index}, {p}" for p in check_cell(source).problems]
+    assert problems == []
+
+
+@pytest.mark.parametrize("path", CHAPTERS, ids=IDS)
+def test_a_near_miss_is_shown_rejected(path):
+    assert sum(check_cell(source).near_misses for source in read_chapter(path).cells) >= 1, (
+        f"a chapter shows at least one `assert not symbolic.{CHECKER}(...)`")
+
+
+# --- running the chapter -----------------------------------------------------------------------
+
+
+def structural(side):
+    """A side as SymPy builds it: quaternions by their components, matrices entrywise."""
+    if isinstance(side, Quaternion):
+        return ("quaternion", side.a, side.b, side.c, side.d)
+    if isinstance(side, sp.MatrixBase):
+        return ("matrix", side.shape, tuple(side))
+    return ("expr", sp.sympify(side))
+
+
+@dataclass
+class Recorded:
+    cell: int | None  # code cell of the call site (None: called from package code)
+    line: int
+    identical: bool
+    result: bool
+
+
+def run_in_process(path: Path, monkeypatch) -> list[Recorded]:
+    """Execute every code cell of a chapter here, recording each is_identity call."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from rotors import symbolic
+
+    chapter = read_chapter(path)
+    real = symbolic.is_identity
+    filenames = {f"<{path.stem} code cell {i}>": i for i in range(len(chapter.cells))}
+    records: list[Recorded] = []
+
+    def recording(lhs, rhs, *args, **kwargs):
+        frame = sys._getframe(1)
+        while frame is not None and frame.f_code.co_filename not in filenames:
+            frame = frame.f_back
+        identical = structural(lhs) == structural(rhs)
+        result = real(lhs, rhs, *args, **kwargs)
+        cell = filenames.get(frame.f_code.co_filename) if frame else None
+        records.append(Recorded(cell, frame.f_lineno if frame else 0, identical, result))
+        return result
+
+    monkeypatch.setattr(symbolic, CHECKER, recording)
+    monkeypatch.chdir(path.parent)
+    from IPython.display import display
+
+    namespace = {"__name__": "__main__", "display": display}
+    for filename, index in filenames.items():
+        exec(compile(python_source(chapter.cells[index]), filename, "exec"), namespace)
+        plt.close("all")
+    return records
+
+
+@pytest.mark.notebooks
+@pytest.mark.parametrize("path", CHAPTERS, ids=IDS)
+def test_no_proof_compares_a_side_with_itself_and_every_check_runs(path, monkeypatch):
+    """Executed: no proof or solution cell checks two sides SymPy has already made identical
+    (such a check proves nothing), and every is_identity call site in the chapter runs."""
+    chapter = read_chapter(path)
+    records = run_in_process(path, monkeypatch)
+    checked = chapter.proof_cells | chapter.solution_cells
+    trivial = [r for r in records if r.identical and r.cell in checked]
+    assert trivial == [], (
+        "these calls compare two sides that are the same SymPy expression once built:\n"
+        + "\n".join(f"code cell {r.cell}, line {r.line}: {chapter.cells[r.cell].splitlines()[r.line - 1].strip()}"
+                    for r in trivial))
+    ran = {(r.cell, r.line) for r in records}
+    for index, source in enumerate(chapter.cells):
+        for call in check_cell(source).calls:
+            assert (index, call.lineno) in ran, f"code cell {index}, line {call.lineno}: never runs"
+    for theorem in chapter.theorems:
+        assert any(r.cell == theorem.cell and r.result for r in records), theorem.label
+
+
+@pytest.mark.notebooks
+@pytest.mark.parametrize("path", CHAPTERS, ids=IDS)
+def test_chapter_executes_in_a_fresh_kernel(path):
+    nb = jupytext.read(path)
+    client = nbclient.NotebookClient(nb, kernel_name="python3", timeout=120, resources={"metadata": {"path": str(ROOT)}})
+    client.execute()  # raises CellExecutionError on the first failing cell
+    errors = [o for c in code_cells(nb) for o in c.outputs if o.output_type == "error"]
+    assert errors == []
+    stderr = [o for c in code_cells(nb) for o in c.outputs if o.get("name") == "stderr"]
+    assert stderr == [], "cells must not write warnings or errors to stderr"
