@@ -1,12 +1,32 @@
-"""The usage examples in README.md and the preface are doctests, and give the outputs they show."""
+"""The examples in the docstrings, README.md and the preface give exactly the outputs they show,
+and the documented commands build the book as strictly as they promise."""
 
 from __future__ import annotations
 
 import doctest
+import importlib
+import pkgutil
+import re
+import tomllib
 
 import pytest
 
-from .conftest import ROOT
+import rotors
+
+from .conftest import ROOT, makefile_build_flags
+
+#: The only doctest option anywhere: line breaks in long arrays may differ. No NUMBER (it lets
+#: wrong digits, -0. and errors of a few percent pass) and no ELLIPSIS (it hides output).
+EXACT = doctest.NORMALIZE_WHITESPACE
+
+MODULES = sorted(m.name for m in pkgutil.iter_modules(rotors.__path__, "rotors."))
+
+
+def failures(test: doctest.DocTest) -> list[str]:
+    runner = doctest.DocTestRunner(optionflags=EXACT, verbose=False)
+    out: list[str] = []
+    runner.run(test, out=out.append)
+    return out
 
 
 @pytest.mark.parametrize("name", ["README.md", "intro.md"])
@@ -14,6 +34,37 @@ def test_examples_give_the_outputs_they_show(name):
     text = (ROOT / name).read_text(encoding="utf-8")
     test = doctest.DocTestParser().get_doctest(text, {}, name, name, 0)
     assert test.examples, f"{name} has no example"
-    runner = doctest.DocTestRunner(optionflags=doctest.NORMALIZE_WHITESPACE)
-    runner.run(test)
-    assert runner.summarize(verbose=False).failed == 0
+    assert failures(test) == []
+
+
+@pytest.mark.parametrize("module", MODULES)
+def test_docstring_examples_are_exact(module):
+    """Run each module's doctests with no option beyond whitespace, whatever pytest's config says."""
+    tests = doctest.DocTestFinder().find(importlib.import_module(module))
+    problems = [f for test in tests for f in failures(test)]
+    assert problems == []
+
+
+def test_public_functions_have_examples():
+    for module in ("rotors.planar", "rotors.rodrigues", "rotors.quaternion", "rotors.symbolic"):
+        mod = importlib.import_module(module)
+        for name in mod.__all__:
+            assert ">>> " in (getattr(mod, name).__doc__ or ""), f"{module}.{name} has no example"
+
+
+def test_pytest_runs_doctests_exactly():
+    config = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["pytest"]["ini_options"]
+    assert config["doctest_optionflags"].split() == ["NORMALIZE_WHITESPACE"]
+    assert "--doctest-modules" in config["addopts"].split()
+    assert "src/rotors" in config["testpaths"]
+
+
+def test_make_book_builds_with_every_strict_flag():
+    """`make book` and the tests' build share the Makefile's JB_FLAGS; those must stay strict."""
+    flags = makefile_build_flags()
+    for flag in ("--all", "-W", "-n", "--keep-going"):
+        assert flag in flags, f"JB_FLAGS lacks {flag}"
+    assert flags[flags.index("--builder") + 1] == "html"
+    makefile = (ROOT / "Makefile").read_text(encoding="utf-8")
+    recipe = re.search(r"^book:.*\n((?:\t.*\n)+)", makefile, flags=re.M).group(1)
+    assert re.search(r"jupyter-book build \. \$\(JB_FLAGS\)\s*$", recipe, flags=re.M), recipe

@@ -316,7 +316,7 @@ def canonical(q: ArrayLike) -> FloatArray:
     >>> qt.canonical([-0.5, 0.5, -0.5, 0.5])
     array([ 0.5, -0.5,  0.5, -0.5])
     >>> qt.canonical([0.0, 0.0, -1.0, 0.0])
-    array([0., 1., 0., 0.])
+    array([0., 0., 1., 0.])
     """
     arr = _checks.quaternion(q)
     first = np.take_along_axis(arr, np.argmax(arr != 0.0, axis=-1)[..., None], axis=-1)
