@@ -1,5 +1,7 @@
 """rotors.planar against numpy's complex exponential and mpmath."""
 
+import re
+
 import mpmath
 import numpy as np
 import pytest
@@ -94,3 +96,108 @@ def test_bad_input_raises_value_error(call, message):
 
 def test_negative_zero_imaginary_part_still_reads_pi():
     assert planar.angle(complex(-1.0, -0.0)) == np.pi
+
+
+# --- the messages name the argument and the problem -------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda: planar.rotor(np.nan), "theta contains NaN or infinity"),
+        (lambda: planar.rotor("ten degrees"), "theta must be real numbers, got 'ten degrees'"),
+        (lambda: planar.rotor(1j), "theta must be real numbers, got 1j"),
+        (lambda: planar.angle([1, 0]), "z contains 0, which has no orientation angle"),
+        (lambda: planar.angle(complex(np.inf, 0)), "z contains NaN or infinity"),
+        (lambda: planar.angle("1+1j"), "z must be numbers, got '1+1j'"),
+        (lambda: planar.rotate(np.nan, 1.0), "z contains NaN or infinity"),
+        (lambda: planar.rotate("i", 1.0), "z must be numbers, got 'i'"),
+        (lambda: planar.rotate(1j, np.inf), "theta contains NaN or infinity"),
+        (lambda: planar.rotate([1, 1j, -1], [0.0, 1.0]), "the leading shapes of z and theta do not broadcast: (3,), (2,)"),
+    ],
+)
+def test_error_messages_name_the_argument(call, message):
+    with pytest.raises(ValueError, match=f"^{re.escape(message)}$"):
+        call()
+
+
+# --- rotate keeps any modulus ------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("modulus", [1e-300, 1e-5, 0.5, 2.0, 5.0, 1e5, 1e300])
+def test_rotate_keeps_a_modulus_other_than_one(modulus):
+    z = modulus * np.exp(0.3j)
+    out = planar.rotate(z, 1.1)
+    assert abs(out) == pytest.approx(modulus, rel=1e-15, abs=0)
+    assert planar.angle(out) == pytest.approx(1.4, rel=1e-15, abs=0)
+    assert out == pytest.approx(modulus * np.exp(1.4j), rel=1e-15, abs=0)
+
+
+def test_rotate_scales_nothing_a_batch_of_moduli():
+    z = np.array([2.0 + 0j, 3 - 4j, -0.5j])
+    out = planar.rotate(z, np.pi / 2)
+    np.testing.assert_allclose(out, 1j * z, rtol=0, atol=1e-15 * 5)
+    np.testing.assert_allclose(np.abs(out), [2.0, 5.0, 0.5], rtol=1e-15)
+
+
+# --- the branch of angle: (-pi, pi], never -pi -------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "z, expected",
+    [
+        (complex(-1.0, -0.0), np.pi),
+        (complex(-1.0, 0.0), np.pi),
+        (complex(-1.0, 1e-300), np.pi),
+        (complex(-1.0, -1e-300), np.pi),  # -pi + 1e-300 rounds to -pi: read as pi
+        (complex(-1.0, 1e-17), np.pi),
+        (complex(-1.0, -1e-17), np.pi),
+        (complex(-3e200, -0.0), np.pi),
+        (complex(-5e-300, 0.0), np.pi),
+        (complex(-1.0, -1e-10), -np.pi + 1e-10),  # far enough from -pi to stay negative
+        (complex(-1.0, 1e-10), np.pi - 1e-10),
+    ],
+)
+def test_angle_on_the_negative_real_axis_is_pi(z, expected):
+    assert planar.angle(z) == pytest.approx(expected, rel=1e-15, abs=0)
+    assert planar.angle(z) > -np.pi
+
+
+def test_angle_branch_in_a_batch():
+    z = np.array([[complex(-1, -0.0), complex(-1, 0.0), 1j],
+                  [complex(-2, -1e-300), complex(-1, -1e-10), -1j]])
+    out = planar.angle(z)
+    assert out.shape == (2, 3)
+    assert out[0, 0] == out[0, 1] == out[1, 0] == np.pi  # exactly: never -pi
+    np.testing.assert_allclose(out, [[np.pi, np.pi, np.pi / 2], [np.pi, -np.pi + 1e-10, -np.pi / 2]], rtol=1e-15)
+    assert (out > -np.pi).all() and (out <= np.pi).all()
+
+
+@given(st.complex_numbers(max_magnitude=1e300, allow_nan=False, allow_infinity=False).filter(lambda z: z != 0))
+def test_angle_is_in_the_half_open_branch_and_agrees_with_atan2(z):
+    theta = planar.angle(z)
+    assert -np.pi < theta <= np.pi
+    ref = float(mpmath.atan2(mpmath.mpf(z.imag), mpmath.mpf(z.real)))
+    # numpy's arctan2 may be one ulp off; a result of -pi (so also -pi + 1 ulp, one ulp off) is
+    # read as pi, the one place where the branch moves a value
+    if ref <= -np.pi + np.spacing(np.pi):
+        assert theta == np.pi or abs(theta - ref) <= np.spacing(np.pi)
+    else:
+        assert abs(theta - ref) <= np.spacing(abs(ref))
+
+
+# --- shapes ------------------------------------------------------------------------------------
+
+
+def test_empty_batches():
+    assert planar.rotor(np.empty(0)).shape == (0,)
+    assert planar.angle(np.empty((0, 2), dtype=complex)).shape == (0, 2)
+    assert planar.rotate(np.empty(0, dtype=complex), np.empty(0)).shape == (0,)
+    assert planar.rotate(np.empty((0, 1), dtype=complex), np.zeros(3)).shape == (0, 3)
+
+
+def test_scalars_in_scalars_out():
+    assert isinstance(planar.rotor(0.5), np.complex128)
+    assert isinstance(planar.angle(1j), np.float64)
+    assert isinstance(planar.rotate(1j, 0.5), np.complex128)
+    assert planar.rotor([0.5]).shape == (1,)

@@ -1,5 +1,8 @@
 """rotors.rodrigues against scipy's Rotation and an mpmath Rodrigues formula."""
 
+import re
+
+import mpmath
 import numpy as np
 import pytest
 from hypothesis import given
@@ -97,3 +100,85 @@ def test_axis_length_does_not_matter_even_at_extreme_scales(scale):
 def test_string_angles_are_refused():
     with pytest.raises(ValueError, match="real numbers"):
         rodrigues.rotate([1.0, 0, 0], [0, 0, 1.0], "1")
+
+
+# --- the messages name the argument and the problem -------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda: rodrigues.rotate([1, 2], [0, 0, 1], 1.0), "v must have shape (..., 3), got shape (2,)"),
+        (lambda: rodrigues.rotate([1, 2, np.nan], [0, 0, 1], 1.0), "v contains NaN or infinity"),
+        (lambda: rodrigues.rotate(["1", "2", "3"], [0, 0, 1], 1.0), "v must be real numbers, got ['1', '2', '3']"),
+        (lambda: rodrigues.rotate([1, 2, 3], [0, 0, 1, 0], 1.0), "axis must have shape (..., 3), got shape (4,)"),
+        (lambda: rodrigues.rotate([1, 2, 3], [0, np.inf, 1], 1.0), "axis contains NaN or infinity"),
+        (lambda: rodrigues.rotate([1, 2, 3], [0, 0, 0], 1.0), "axis has a zero vector, which defines no rotation axis"),
+        (lambda: rodrigues.rotate([1, 2, 3], [0, 0, 1], np.nan), "angle contains NaN or infinity"),
+        (lambda: rodrigues.rotate([1, 2, 3], [0, 0, 1], "1"), "angle must be real numbers, got '1'"),
+        (lambda: rodrigues.rotate(np.ones((2, 3)), np.ones((3, 3)), 1.0),
+         "the leading shapes of v, axis and angle do not broadcast: (2,), (3,), ()"),
+        (lambda: rodrigues.rotate(np.ones((2, 3)), [0, 0, 1], np.ones(3)),
+         "the leading shapes of v, axis and angle do not broadcast: (2,), (), (3,)"),
+        (lambda: rodrigues.decompose([1, 2], [0, 0, 1]), "v must have shape (..., 3), got shape (2,)"),
+        (lambda: rodrigues.decompose([1, 2, np.inf], [0, 0, 1]), "v contains NaN or infinity"),
+        (lambda: rodrigues.decompose([1, 2, 3], [[0, 0, 1], [0, 0, 0]]), "axis has a zero vector, which defines no rotation axis"),
+        (lambda: rodrigues.decompose([1, 2, 3], 5.0), "axis must have shape (..., 3), got shape ()"),
+        (lambda: rodrigues.decompose(np.ones((2, 3)), np.ones((3, 3))),
+         "the leading shapes of v and axis do not broadcast: (2,), (3,)"),
+    ],
+)
+def test_error_messages_name_the_argument(call, message):
+    with pytest.raises(ValueError, match=f"^{re.escape(message)}$"):
+        call()
+
+
+# --- the parallel part at tiny angles ----------------------------------------------------------
+
+
+@pytest.mark.parametrize("angle", [1e-8, 3e-8, 1e-5, 1e-3, 0.1])
+def test_the_parallel_term_keeps_its_relative_precision_at_tiny_angles(angle):
+    """Rotating x about (1, 1, 0): the y component is k_y (k.v)(1 - cos angle) alone, sin^2(angle/2).
+
+    1 - cos(1e-8) is 0 in float64 (cos rounds to 1), 2 sin^2(angle/2) keeps every digit.
+    """
+    out = rodrigues.rotate([1.0, 0.0, 0.0], [1.0, 1.0, 0.0], angle)
+    ref = oracles.rodrigues([1.0, 0.0, 0.0], [1.0, 1.0, 0.0], angle)
+    assert float(ref[1]) == pytest.approx(float(mpmath.sin(mpmath.mpf(angle) / 2) ** 2), rel=1e-15, abs=0)
+    assert out[1] == pytest.approx(float(ref[1]), rel=16e-16, abs=0)
+    assert oracles.ulp_error(out, ref, 1.0) <= 2
+
+
+@pytest.mark.parametrize("angle", [1e-8, 1e-6])
+def test_the_parallel_part_of_a_general_vector_at_tiny_angles(angle):
+    """Every component that the parallel term alone decides is exact to a few ulp of itself."""
+    k = np.array([0.0, 0.6, 0.8])
+    v = np.array([0.0, 0.8, -0.6]) * 3.0  # perpendicular to k
+    out = rodrigues.rotate(v, k, angle)
+    ref = oracles.rodrigues(v, k, angle)
+    # along k, the result is v.k = 0 turned by nothing: what is left is rounding
+    assert abs(out @ k) <= 4e-16 * 3.0
+    np.testing.assert_allclose(out, oracles.to_float(ref), rtol=0, atol=4e-16 * 3.0)
+
+
+# --- shapes ------------------------------------------------------------------------------------
+
+
+def test_empty_batches():
+    e3 = np.empty((0, 3))
+    assert rodrigues.rotate(e3, [0.0, 0.0, 1.0], np.empty(0)).shape == (0, 3)
+    assert rodrigues.rotate(e3, e3, 1.0).shape == (0, 3)
+    par, perp = rodrigues.decompose(e3, [0.0, 0.0, 1.0])
+    assert par.shape == perp.shape == (0, 3)
+
+
+def test_decompose_broadcasts_leading_axes():
+    v = np.arange(18.0).reshape(2, 3, 3)
+    axes = np.array([[0.0, 0.0, 2.0], [0.0, 3.0, 0.0], [4.0, 0.0, 0.0]])
+    par, perp = rodrigues.decompose(v, axes)
+    assert par.shape == perp.shape == (2, 3, 3)
+    unit = axes / np.linalg.norm(axes, axis=-1, keepdims=True)
+    np.testing.assert_allclose(par, unit * np.einsum("...i,...i->...", unit, v)[..., None], rtol=1e-15)
+    np.testing.assert_allclose(par + perp, v, rtol=1e-15)
+    assert rodrigues.rotate(v, axes, np.zeros(3)).shape == (2, 3, 3)
+    np.testing.assert_allclose(rodrigues.rotate(v, axes, np.zeros((2, 1))), v, rtol=1e-15)
