@@ -5,3 +5,4 @@ parts:
     numbered: true
     chapters:
       - file: chapters/01_plane
+      - file: chapters/02_space

@@ -13,8 +13,10 @@ from matplotlib.figure import Figure
 from numpy.typing import ArrayLike
 
 from . import planar
+from ._figures_space import hamilton_cycle, space_split
 
-__all__ = ["unit_circle", "rotor_product", "wrapped_angle"]
+__all__ = ["unit_circle", "rotor_product", "wrapped_angle",
+           "space_split", "hamilton_cycle"]
 
 _CIRCLE = planar.rotor(np.linspace(0.0, 2.0 * np.pi, 361))
 
