@@ -6,3 +6,4 @@ parts:
     chapters:
       - file: chapters/01_plane
       - file: chapters/02_space
+      - file: chapters/04_sides

@@ -1,0 +1,181 @@
+r"""Figures of chapters 4 and 5: a guessed rotor on either side, and the sandwich.
+
+Re-exported by :mod:`rotors.plotting`. Every function computes what it draws with
+:mod:`rotors.quaternion` (products of the guessed rotor :math:`[\cos\theta, \mathbf{k}\sin\theta]`
+and pure quaternions) and returns a :class:`matplotlib.figure.Figure`. Each curve or arrow that
+carries data is a line whose ``gid`` names what it shows, so the tests read back the numbers
+drawn; arrowheads, arcs and guides carry no ``gid``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from numpy.typing import ArrayLike
+
+from . import _checks, quaternion, rodrigues
+
+__all__ = ["fourth_dimension_leak", "left_right_turn"]
+
+#: A light face colour of its own keeps black text readable on a dark page.
+_FACE = "white"
+_GREY = "0.55"
+
+
+def _guessed_rotor(k: np.ndarray, theta: np.ndarray) -> np.ndarray:
+    r"""Return :math:`[\cos\theta, \mathbf{k}\sin\theta]` for each angle (shape (n, 4))."""
+    t = np.asarray(theta, dtype=float)[..., None]
+    return np.concatenate([np.cos(t), k * np.sin(t)], axis=-1)
+
+
+def _degrees_axis(ax: Axes, degrees: np.ndarray) -> None:
+    """Label the horizontal axis of a plot against the rotor's angle, in degrees."""
+    ax.set_xlabel(r"angle $\theta$ of the rotor (degrees)")
+    ax.set_xlim(degrees[0], degrees[-1])
+    span = degrees[-1] - degrees[0]
+    step = 90.0 if span > 200.0 else 45.0
+    ax.set_xticks(np.arange(np.ceil(degrees[0] / step) * step, degrees[-1] + 1e-9, step))
+    ax.axhline(0.0, color="0.8", lw=0.8, zorder=0)
+    ax.grid(True, color="0.9", lw=0.6)
+
+
+def _split(v: ArrayLike, axis: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Return the unit axis and the parts of ``v`` parallel and perpendicular to it."""
+    k = _checks.unit_axis(axis)
+    parallel, perpendicular = rodrigues.decompose(v, k)
+    return k, parallel, perpendicular
+
+
+def fourth_dimension_leak(v: ArrayLike = (0.6, 0.0, 0.8), axis: ArrayLike = (0.0, 0.0, 1.0),
+                          degrees: ArrayLike | None = None) -> Figure:
+    r"""Plot what the left product :math:`q\,[0, \mathbf{v}]` does to each part of ``v``.
+
+    ``v`` is split about the unit ``axis`` :math:`\mathbf{k}` with
+    :func:`rotors.rodrigues.decompose`; for every angle :math:`\theta` in ``degrees`` the
+    guessed rotor :math:`q = [\cos\theta, \mathbf{k}\sin\theta]` multiplies each part from
+    the left (:func:`rotors.quaternion.mul`). The left panel shows the parallel part, the right
+    panel the perpendicular part; each draws the real part of the product (gid ``real``), the
+    length of its vector part (gid ``length3``) and its length as a quaternion (gid
+    ``length4``), against :math:`\theta` in degrees.
+
+    Examples
+    --------
+    >>> from rotors import plotting
+    >>> fig = plotting.fourth_dimension_leak()
+    >>> [ax.get_title() for ax in fig.axes]
+    ['parallel part $\\mathbf{v}_\\parallel$', 'perpendicular part $\\mathbf{v}_\\perp$']
+    """
+    k, parallel, perpendicular = _split(v, axis)
+    deg = np.linspace(0.0, 360.0, 361) if degrees is None else _checks.finite(degrees, "degrees")
+    q = _guessed_rotor(k, np.radians(deg))
+    fig = Figure(figsize=(7.2, 3.4), layout="constrained", facecolor=_FACE)
+    axes = fig.subplots(1, 2, sharey=True)
+    names = (r"parallel part $\mathbf{v}_\parallel$", r"perpendicular part $\mathbf{v}_\perp$")
+    for ax, part, name in zip(axes, (parallel, perpendicular), names):
+        product = quaternion.mul(q, quaternion.pure(part))
+        curves = (
+            (product[:, 0], "real", "C3", "-", "real part"),
+            (np.linalg.norm(product[:, 1:], axis=-1), "length3", "C0", "-",
+             "length of the vector part"),
+            (quaternion.norm(product), "length4", "C2", "--", "length in four dimensions"),
+        )
+        for data, gid, color, ls, label in curves:
+            (line,) = ax.plot(deg, data, color=color, ls=ls, lw=2.0, label=label)
+            line.set_gid(gid)
+        _degrees_axis(ax, deg)
+        ax.set_title(name)
+    axes[0].set_ylabel("value (units of length)")
+    axes[1].legend(loc="lower center", fontsize=8, framealpha=0.9)
+    return fig
+
+
+def _plane_arrow(ax: Axes, tip: np.ndarray, color: str, gid: str, label: str) -> None:
+    """Draw a 2D arrow from the origin to ``tip``: a line named ``gid`` and a head."""
+    (line,) = ax.plot([0.0, tip[0]], [0.0, tip[1]], color=color, lw=2.0, label=label)
+    line.set_gid(gid)
+    ax.annotate("", xy=(tip[0], tip[1]), xytext=(0.85 * tip[0], 0.85 * tip[1]),
+                arrowprops={"arrowstyle": "-|>", "color": color, "lw": 2.0})
+
+
+def _plane_arc(ax: Axes, start: float, stop: float, radius: float, color: str) -> None:
+    """Draw the arc of angles from ``start`` to ``stop`` (radians) at ``radius``, with a head."""
+    t = np.linspace(start, stop, 60)
+    ax.plot(radius * np.cos(t), radius * np.sin(t), color=color, lw=1.2)
+    ax.annotate("", xy=(radius * np.cos(t[-1]), radius * np.sin(t[-1])),
+                xytext=(radius * np.cos(t[-4]), radius * np.sin(t[-4])),
+                arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.2})
+
+
+def _plane_frame(ax: Axes, radius: float, first: str, second: str) -> None:
+    """Draw the circle of ``radius`` and the two in-plane directions, and fix the view."""
+    t = np.linspace(0.0, 2.0 * np.pi, 361)
+    ax.plot(radius * np.cos(t), radius * np.sin(t), color=_GREY, lw=0.8, ls=":")
+    ax.axhline(0.0, color="0.85", lw=0.8, zorder=0)
+    ax.axvline(0.0, color="0.85", lw=0.8, zorder=0)
+    ax.set_aspect("equal")
+    lim = 1.45 * radius
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
+    ax.set_xlabel(first)
+    ax.set_ylabel(second)
+
+
+def left_right_turn(v: ArrayLike = (1.0, 0.0, 0.5), axis: ArrayLike = (0.0, 0.0, 1.0),
+                    angle: float = np.pi / 4) -> Figure:
+    r"""Draw :math:`\mathbf{v}_\perp` and what the guessed rotor does to it from either side.
+
+    The view looks down the unit ``axis`` :math:`\mathbf{k}` onto the plane perpendicular to
+    it, with :math:`\mathbf{e}_1 = \mathbf{v}_\perp/|\mathbf{v}_\perp|` to the right and
+    :math:`\mathbf{e}_2 = \mathbf{k}\times\mathbf{e}_1` up. Drawn in these coordinates:
+    :math:`\mathbf{v}_\perp` (gid ``v_perp``), the vector part of
+    :math:`q\,[0, \mathbf{v}_\perp]` (gid ``left``) and of :math:`[0, \mathbf{v}_\perp]\,q`
+    (gid ``right``), with :math:`q = [\cos\theta, \mathbf{k}\sin\theta]`,
+    :math:`\theta` = ``angle``. The real parts of both products are printed in the title.
+
+    Raises
+    ------
+    ValueError
+        If ``v`` is parallel to ``axis`` (it has no perpendicular part to turn).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import plotting
+    >>> ax = plotting.left_right_turn(angle=np.pi / 2).axes[0]
+    >>> tips = {line.get_gid(): line.get_xydata()[1] for line in ax.get_lines() if line.get_gid()}
+    >>> np.round(tips["left"], 12) + 0.0, np.round(tips["right"], 12) + 0.0
+    (array([0., 1.]), array([ 0., -1.]))
+    """
+    k, _, perpendicular = _split(v, axis)
+    theta = float(_checks.finite(angle, "angle"))
+    radius = float(np.linalg.norm(perpendicular))
+    if radius == 0.0:
+        raise ValueError("v is parallel to axis: its perpendicular part is zero")
+    e1 = perpendicular / radius
+    e2 = np.cross(k, e1)
+    q = _guessed_rotor(k, theta)
+    left = quaternion.mul(q, quaternion.pure(perpendicular))
+    right = quaternion.mul(quaternion.pure(perpendicular), q)
+    basis = np.stack([e1, e2])
+    fig = Figure(figsize=(5.0, 5.0), layout="constrained", facecolor=_FACE)
+    ax = fig.add_subplot()
+    _plane_frame(ax, radius, r"along $\mathbf{e}_1 = \mathbf{v}_\perp/|\mathbf{v}_\perp|$",
+                 r"along $\mathbf{e}_2 = \mathbf{k}\times\mathbf{e}_1$")
+    drawn = (
+        (basis @ perpendicular, "v_perp", "C0", r"$\mathbf{v}_\perp$"),
+        (basis @ left[1:], "left", "C3", r"vector part of $q\,\mathbf{v}_\perp$"),
+        (basis @ right[1:], "right", "C2", r"vector part of $\mathbf{v}_\perp\,q$"),
+    )
+    for tip, gid, color, label in drawn:
+        _plane_arrow(ax, tip, color, gid, label)
+    _plane_arc(ax, 0.0, theta, 0.35 * radius, "C3")
+    _plane_arc(ax, 0.0, -theta, 0.45 * radius, "C2")
+    ax.text(0.42 * radius * np.cos(theta / 2), 0.42 * radius * np.sin(theta / 2),
+            r"$+\theta$", color="C3", ha="left", va="bottom", fontsize=11)
+    ax.text(0.52 * radius * np.cos(theta / 2), -0.52 * radius * np.sin(theta / 2),
+            r"$-\theta$", color="C2", ha="left", va="top", fontsize=11)
+    real = np.round([left[0], right[0]], 12) + 0.0  # rounding residue and -0.0 hidden
+    ax.set_title(f"real parts of the products: {real[0]:g} and {real[1]:g}", fontsize=10)
+    ax.legend(loc="lower left", fontsize=8, framealpha=0.9)
+    return fig
