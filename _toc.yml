@@ -6,4 +6,5 @@ parts:
     chapters:
       - file: chapters/01_plane
       - file: chapters/02_space
+      - file: chapters/03_algebra
       - file: chapters/04_sides
