@@ -8,3 +8,4 @@ parts:
       - file: chapters/02_space
       - file: chapters/03_algebra
       - file: chapters/04_sides
+      - file: chapters/05_sandwich

@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike
 
 from . import _checks, quaternion, rodrigues
 
-__all__ = ["fourth_dimension_leak", "left_right_turn"]
+__all__ = ["fourth_dimension_leak", "left_right_turn", "sandwich_turn", "two_reflections"]
 
 #: A light face colour of its own keeps black text readable on a dark page.
 _FACE = "white"
@@ -177,5 +177,141 @@ def left_right_turn(v: ArrayLike = (1.0, 0.0, 0.5), axis: ArrayLike = (0.0, 0.0,
             r"$-\theta$", color="C2", ha="left", va="top", fontsize=11)
     real = np.round([left[0], right[0]], 12) + 0.0  # rounding residue and -0.0 hidden
     ax.set_title(f"real parts of the products: {real[0]:g} and {real[1]:g}", fontsize=10)
+    ax.legend(loc="lower left", fontsize=8, framealpha=0.9)
+    return fig
+
+
+def sandwich_turn(v: ArrayLike = (0.6, 0.0, 0.8), axis: ArrayLike = (0.0, 0.0, 1.0),
+                  degrees: ArrayLike | None = None) -> Figure:
+    r"""Compare the left product :math:`q\,[0, \mathbf{v}]` with the sandwich :math:`q\,[0, \mathbf{v}]\,q^*`.
+
+    For every angle :math:`\theta` in ``degrees`` (default 0 to 360) and
+    :math:`q = [\cos\theta, \mathbf{k}\sin\theta]` about the unit ``axis``, both products are
+    computed with :func:`rotors.quaternion.mul` and :func:`rotors.quaternion.conj`. The left
+    panel draws their real parts (gids ``real_left``, ``real_sandwich``); the right panel the
+    angle, in degrees and unwrapped, by which the part of the vector part perpendicular to
+    :math:`\mathbf{k}` has turned away from :math:`\mathbf{v}_\perp` (gids ``turn_left``,
+    ``turn_sandwich``).
+
+    Raises
+    ------
+    ValueError
+        If ``v`` is parallel to ``axis`` (no perpendicular part whose turn could be measured).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import plotting
+    >>> ax = plotting.sandwich_turn(degrees=[0.0, 30.0, 60.0]).axes[1]
+    >>> [np.round(line.get_ydata(), 9) + 0.0 for line in ax.get_lines() if line.get_gid()]
+    [array([ 0., 30., 60.]), array([  0.,  60., 120.])]
+    """
+    k, _, perpendicular = _split(v, axis)
+    radius = float(np.linalg.norm(perpendicular))
+    if radius == 0.0:
+        raise ValueError("v is parallel to axis: its perpendicular part is zero")
+    e1 = perpendicular / radius
+    e2 = np.cross(k, e1)
+    deg = np.linspace(0.0, 360.0, 361) if degrees is None else _checks.finite(degrees, "degrees")
+    q = _guessed_rotor(k, np.radians(deg))
+    pure_v = quaternion.pure(_checks.vector(v, "v"))
+    left = quaternion.mul(q, pure_v)
+    sandwich = quaternion.mul(left, quaternion.conj(q))
+    fig = Figure(figsize=(7.2, 3.4), layout="constrained", facecolor=_FACE)
+    real_ax, turn_ax = fig.subplots(1, 2)
+    for product, name, color, label in ((left, "left", "C3", r"$q\,\mathbf{v}$"),
+                                        (sandwich, "sandwich", "C0", r"$q\,\mathbf{v}\,q^*$")):
+        (line,) = real_ax.plot(deg, product[:, 0], color=color, lw=2.0, label=label)
+        line.set_gid(f"real_{name}")
+        u = product[:, 1:]
+        turn = np.degrees(np.unwrap(np.arctan2(u @ e2, u @ e1)))
+        (line,) = turn_ax.plot(deg, turn, color=color, lw=2.0, label=label)
+        line.set_gid(f"turn_{name}")
+    for ax, title in ((real_ax, "real part"), (turn_ax, r"turn of the part across $\mathbf{k}$")):
+        _degrees_axis(ax, deg)
+        ax.set_title(title)
+        ax.legend(loc="upper left", fontsize=9, framealpha=0.9)
+    real_ax.set_ylabel("value (units of length)")
+    turn_ax.set_ylabel("turn (degrees)")
+    turn_ax.set_yticks(np.arange(0.0, 2.0 * deg.max() + 1e-9, 180.0 if deg.max() > 200 else 45.0))
+    return fig
+
+
+#: The default vector of :func:`two_reflections`: unit length, at 70 degrees from x in the xy plane.
+_V70 = (float(np.cos(np.radians(70.0))), float(np.sin(np.radians(70.0))), 0.0)
+
+
+def two_reflections(angle: float = np.radians(35.0), v: ArrayLike = _V70,
+                    first_mirror: float = 0.0) -> Figure:
+    r"""Draw a vector reflected in two mirrors that meet along :math:`\mathbf{z}` at ``angle``.
+
+    The view looks down the line :math:`\mathbf{z}` where the two mirror planes meet. The first
+    plane contains the direction at ``first_mirror`` (radians from :math:`x`) and has the unit
+    normal :math:`\mathbf{a}`; the second is turned from it by ``angle`` and has the normal
+    :math:`\mathbf{b}`, with :math:`\mathbf{a}\times\mathbf{b}` along :math:`+\mathbf{z}`.
+    Computed with :func:`rotors.quaternion.mul` and :func:`rotors.quaternion.pure`, and drawn
+    by their :math:`x, y` components: ``v`` (gid ``v``), :math:`\mathbf{a}\mathbf{v}\mathbf{a}`
+    (gid ``once``), :math:`\mathbf{b}(\mathbf{a}\mathbf{v}\mathbf{a})\mathbf{b}` (gid
+    ``twice``), the normals (gids ``a``, ``b``) and the mirrors (gids ``mirror_a``,
+    ``mirror_b``); each normal is drawn at a length proportional to it. The product
+    :math:`\mathbf{b}\mathbf{a}` is printed in the title.
+
+    Raises
+    ------
+    ValueError
+        If ``v`` lies along :math:`\mathbf{z}` (it would be drawn as a point).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import plotting
+    >>> ax = plotting.two_reflections(np.pi / 4, (1.0, 0.0, 0.0)).axes[0]
+    >>> tips = {line.get_gid(): line.get_xydata()[-1] for line in ax.get_lines() if line.get_gid()}
+    >>> np.round(tips["twice"], 12) + 0.0   # (1, 0) turned by twice 45 degrees
+    array([0., 1.])
+    """
+    phi = float(_checks.finite(angle, "angle"))
+    alpha = float(_checks.finite(first_mirror, "first_mirror"))
+    vec = _checks.vector(v, "v")
+    a = np.array([-np.sin(alpha), np.cos(alpha), 0.0])
+    b = np.array([-np.sin(alpha + phi), np.cos(alpha + phi), 0.0])
+    qa, qb = quaternion.pure(a), quaternion.pure(b)
+    once = quaternion.mul(quaternion.mul(qa, quaternion.pure(vec)), qa)
+    twice = quaternion.mul(quaternion.mul(qb, once), qb)
+    ba = quaternion.mul(qb, qa)
+    fig = Figure(figsize=(5.4, 5.4), layout="constrained", facecolor=_FACE)
+    ax = fig.add_subplot()
+    radius = float(np.linalg.norm(vec[:2]))
+    if radius == 0.0:
+        raise ValueError("v lies along z, the line of the mirrors: nothing to draw in the xy view")
+    _plane_frame(ax, radius, r"$x$", r"$y$")
+    for direction, gid, name in ((alpha, "mirror_a", r"mirror $\perp\mathbf{a}$"),
+                                 (alpha + phi, "mirror_b", r"mirror $\perp\mathbf{b}$")):
+        d = 1.4 * radius * np.array([np.cos(direction), np.sin(direction)])
+        (line,) = ax.plot([-d[0], d[0]], [-d[1], d[1]], color=_GREY, lw=1.5, ls="--")
+        line.set_gid(gid)
+        ax.text(0.98 * d[0], 0.98 * d[1], name, color="0.35", fontsize=9, ha="right",
+                va="bottom", rotation=np.degrees(direction), rotation_mode="anchor")
+    for normal, gid, name in ((a, "a", r"$\mathbf{a}$"), (b, "b", r"$\mathbf{b}$")):
+        tip = 0.45 * radius * normal[:2]
+        _plane_arrow(ax, tip, "C7", gid, "_nolegend_")
+        ax.text(1.2 * tip[0], 1.2 * tip[1], name, color="C7", fontsize=11, ha="center",
+                va="center")
+    drawn = ((vec, "v", "C0", r"$\mathbf{v}$"),
+             (once[1:], "once", "C1", r"$\mathbf{a}\,\mathbf{v}\,\mathbf{a}$"),
+             (twice[1:], "twice", "C3", r"$\mathbf{b}\,(\mathbf{a}\,\mathbf{v}\,\mathbf{a})\,\mathbf{b}$"))
+    for tip, gid, color, label in drawn:
+        _plane_arrow(ax, tip[:2], color, gid, label)
+    start = float(np.arctan2(vec[1], vec[0]))
+    _plane_arc(ax, start, start + 2.0 * phi, 1.1 * radius, "C3")
+    ax.text(1.22 * radius * np.cos(start + phi), 1.22 * radius * np.sin(start + phi),
+            r"$2\varphi$", color="C3", fontsize=11, ha="center", va="center")
+    t = np.linspace(alpha, alpha + phi, 40)
+    ax.plot(0.7 * radius * np.cos(t), 0.7 * radius * np.sin(t), color="0.35", lw=1.0)
+    ax.text(0.78 * radius * np.cos(alpha + phi / 2), 0.78 * radius * np.sin(alpha + phi / 2),
+            r"$\varphi$", color="0.35", fontsize=11, ha="center", va="center")
+    s, x, y, z = np.round(ba, 3) + 0.0
+    ax.set_title(rf"$\mathbf{{b}}\mathbf{{a}}$ = [{s:g}, ({x:g}, {y:g}, {z:g})],"
+                 rf" $\varphi$ = {np.degrees(phi):g}°", fontsize=10)
     ax.legend(loc="lower left", fontsize=8, framealpha=0.9)
     return fig

@@ -14,11 +14,13 @@ from numpy.typing import ArrayLike
 
 from . import planar
 from ._figures_space import hamilton_cycle, space_split
-from ._figures_sandwich import fourth_dimension_leak, left_right_turn
+from ._figures_sandwich import (fourth_dimension_leak, left_right_turn, sandwich_turn,
+                                two_reflections)
 
 __all__ = ["unit_circle", "rotor_product", "wrapped_angle",
            "space_split", "hamilton_cycle",
-           "fourth_dimension_leak", "left_right_turn"]
+           "fourth_dimension_leak", "left_right_turn", "sandwich_turn",
+           "two_reflections"]
 
 _CIRCLE = planar.rotor(np.linspace(0.0, 2.0 * np.pi, 361))
 
