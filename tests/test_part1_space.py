@@ -75,13 +75,15 @@ def test_fifteen_is_not_a_sum_of_three_squares_but_three_and_five_are():
 # --- thm-space-parallel ----------------------------------------------------------------------
 
 def test_split_parallel_and_perpendicular():
-    assert timed(cross(K, PAR), sp.zeros(3, 1))
+    assert cross(K, PAR) == sp.zeros(3, 1)                  # sympy cancels it as it builds
+    assert timed(K * dot(K, PAR), PAR, unit=[K])
     assert timed(dot(K, PERP), 0, unit=[K])
     assert timed(PAR + PERP, V)
 
 
 def test_split_needs_the_unit_constraint():
     assert not timed(dot(K, PERP), 0)
+    assert not timed(K * dot(K, PAR), PAR)
     # and the parallel part without the factor k . v is not parallel to v's projection
     assert not timed(dot(K, V - K), 0, unit=[K])
 
