@@ -125,7 +125,7 @@ def space_split(v: ArrayLike = (1.0, 0.3, 1.5), axis: ArrayLike = (0.0, 0.0, 1.0
 
     _label3d(ax, k, r"$\mathbf{k}$", "C7", -0.2 * e1)
     _label3d(ax, vec, r"$\mathbf{v}$", "C0", out(vec) + 0.08 * k)
-    _label3d(ax, 0.7 * par, r"$\mathbf{v}_\parallel$", "C2", 0.22 * e1 - 0.2 * e2)
+    _label3d(ax, 0.45 * par, r"$\mathbf{v}_\parallel$", "C2", 0.22 * e1 - 0.1 * e2)
     _label3d(ax, 0.5 * (par + vec), r"$\mathbf{v}_\perp$", "C1", -0.14 * k)
     _label3d(ax, par + np.cross(k, perp), r"$\mathbf{k}\times\mathbf{v}_\perp$", "C4",
              0.25 * e2 + 0.12 * k)
@@ -142,7 +142,7 @@ def space_split(v: ArrayLike = (1.0, 0.3, 1.5), axis: ArrayLike = (0.0, 0.0, 1.0
     ax.set_xlabel("x")
     ax.set_ylabel("y")
     ax.set_zlabel("z")
-    ax.view_init(elev=18.0, azim=-62.0)
+    ax.view_init(elev=32.0, azim=-62.0)
     ax.legend(loc="upper left", fontsize=9, framealpha=0.9)
     ax.set_title(f"Turning v by θ = {np.degrees(angle):.4g}° about k")
     return fig
