@@ -59,6 +59,25 @@ def fourth_dimension_leak(v: ArrayLike = (0.6, 0.0, 0.8), axis: ArrayLike = (0.0
     length of its vector part (gid ``length3``) and its length as a quaternion (gid
     ``length4``), against :math:`\theta` in degrees.
 
+    Parameters
+    ----------
+    v : array_like, shape (3,)
+        The vector to split and multiply.
+    axis : array_like, shape (3,), nonzero
+        The axis :math:`\mathbf{k}` of the rotor; normalised first.
+    degrees : array_like, shape (n,), optional
+        The angles :math:`\theta` of the rotor, in degrees (default 0 to 360 in steps of 1).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two axes, parallel part first.
+
+    Raises
+    ------
+    ValueError
+        On a zero axis, NaN or inf, or vectors not of length 3.
+
     Examples
     --------
     >>> from rotors import plotting
@@ -133,6 +152,20 @@ def left_right_turn(v: ArrayLike = (1.0, 0.0, 0.5), axis: ArrayLike = (0.0, 0.0,
     (gid ``right``), with :math:`q = [\cos\theta, \mathbf{k}\sin\theta]`,
     :math:`\theta` = ``angle``. The real parts of both products are printed in the title.
 
+    Parameters
+    ----------
+    v : array_like, shape (3,)
+        The vector whose perpendicular part is turned.
+    axis : array_like, shape (3,), nonzero
+        The axis :math:`\mathbf{k}`; normalised first.
+    angle : float
+        The angle :math:`\theta` of the rotor, in radians.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes, in the coordinates :math:`(\mathbf{e}_1, \mathbf{e}_2)` of the plane.
+
     Raises
     ------
     ValueError
@@ -192,6 +225,20 @@ def sandwich_turn(v: ArrayLike = (0.6, 0.0, 0.8), axis: ArrayLike = (0.0, 0.0, 1
     angle, in degrees and unwrapped, by which the part of the vector part perpendicular to
     :math:`\mathbf{k}` has turned away from :math:`\mathbf{v}_\perp` (gids ``turn_left``,
     ``turn_sandwich``).
+
+    Parameters
+    ----------
+    v : array_like, shape (3,)
+        The vector to multiply; it must not be parallel to ``axis``.
+    axis : array_like, shape (3,), nonzero
+        The axis :math:`\mathbf{k}` of the rotor; normalised first.
+    degrees : array_like, shape (n,), optional
+        The angles :math:`\theta` of the rotor, in degrees (default 0 to 360 in steps of 1).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two axes: real parts, then turns.
 
     Raises
     ------
@@ -255,6 +302,20 @@ def two_reflections(angle: float = np.radians(35.0), v: ArrayLike = _V70,
     ``twice``), the normals (gids ``a``, ``b``) and the mirrors (gids ``mirror_a``,
     ``mirror_b``); each normal is drawn at a length proportional to it. The product
     :math:`\mathbf{b}\mathbf{a}` is printed in the title.
+
+    Parameters
+    ----------
+    angle : float
+        The angle :math:`\varphi` between the mirrors, in radians.
+    v : array_like, shape (3,)
+        The vector to reflect; drawn by its :math:`x, y` components.
+    first_mirror : float
+        The direction of the first mirror in the :math:`xy` plane, in radians from :math:`x`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes, the view from the tip of :math:`\mathbf{z}`.
 
     Raises
     ------
