@@ -349,3 +349,9 @@ def test_figures_refuse_degenerate_vectors():
         plotting.sandwich_turn((0.0, 0.0, 1.0), (0.0, 0.0, 1.0))
     with pytest.raises(ValueError, match="along z"):
         plotting.two_reflections(0.5, (0.0, 0.0, 1.0))
+
+
+def test_figures_have_an_opaque_light_face_for_dark_pages():
+    for fig in (plotting.sandwich_turn(), plotting.two_reflections()):
+        r, g, b, alpha = fig.get_facecolor()
+        assert alpha == 1.0 and min(r, g, b) > 0.9

@@ -230,3 +230,23 @@ def test_left_right_figure_draws_plus_and_minus_theta(angle):
 def test_left_right_figure_refuses_a_vector_along_the_axis():
     with pytest.raises(ValueError, match="parallel"):
         plotting.left_right_turn((0.0, 0.0, 2.0), (0.0, 0.0, 1.0))
+
+
+def test_figures_have_an_opaque_light_face_for_dark_pages():
+    for fig in (plotting.fourth_dimension_leak(), plotting.left_right_turn()):
+        r, g, b, alpha = fig.get_facecolor()
+        assert alpha == 1.0 and min(r, g, b) > 0.9
+
+
+def test_each_proof_of_the_chapter_takes_under_two_cpu_seconds():
+    import time
+    cases = [
+        (rotor() * pure(V_PERP), pure(rodrigues_formula(V_PERP, K, THETA)), [K]),
+        (rotor() * pure(V_PAR), PUSHED, [K]),
+        (norm2(rotor() * pure(V)), V.dot(V), [K]),
+        (pure(V_PERP) * rotor(), pure(rodrigues_formula(V_PERP, K, -THETA)), [K]),
+    ]
+    for lhs, rhs, unit in cases:
+        start = time.process_time()
+        assert symbolic.is_identity(lhs, rhs, unit=unit)
+        assert time.process_time() - start < 2.0
