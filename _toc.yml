@@ -5,3 +5,7 @@ parts:
     numbered: true
     chapters:
       - file: chapters/01_plane
+      - file: chapters/02_space
+      - file: chapters/03_algebra
+      - file: chapters/04_sides
+      - file: chapters/05_sandwich
