@@ -8,11 +8,14 @@ Modules, one idea each, in the order the book introduces them:
 - :mod:`rotors.symbolic`: :func:`~rotors.symbolic.is_identity`, the checker behind every theorem;
 - :mod:`rotors.plotting`: the book's figures.
 
+:class:`GimbalLockWarning` is the warning of :func:`rotors.quaternion.to_euler` at gimbal lock.
+
 Conventions: scalar-first quaternions ``[s, x, y, z]``, Hamilton product (ij = k), active
 rotations v' = q v q^-1, right-handed axes, radians.
 """
 
 from . import planar, quaternion, rodrigues
+from ._euler import GimbalLockWarning
 
-__all__ = ["planar", "rodrigues", "quaternion"]
+__all__ = ["planar", "rodrigues", "quaternion", "GimbalLockWarning"]
 __version__ = "0.1.0"

@@ -316,7 +316,7 @@ def canonical(q: ArrayLike) -> FloatArray:
     >>> qt.canonical([-0.5, 0.5, -0.5, 0.5])
     array([ 0.5, -0.5,  0.5, -0.5])
     >>> qt.canonical([0.0, 0.0, -1.0, 0.0])
-    array([0., 1., 0., 0.])
+    array([0., 0., 1., 0.])
     """
     arr = _checks.quaternion(q)
     first = np.take_along_axis(arr, np.argmax(arr != 0.0, axis=-1)[..., None], axis=-1)
@@ -393,3 +393,15 @@ def to_axis_angle(q: ArrayLike) -> tuple[FloatArray, FloatArray]:
     safe = np.where(length > 0.0, length, 1.0)
     axis = np.where((length > 0.0)[..., None], u / safe[..., None], [1.0, 0.0, 0.0])
     return axis, angle[()]
+
+
+# The rest of the public API, one idea a module (each re-exported here under the book's name).
+from ._euler import GIMBAL_LOCK_THRESHOLD, GimbalLockWarning, from_euler, to_euler  # noqa: E402
+from ._interpolate import angle_between, exp, log, slerp  # noqa: E402
+from ._matrix import ORTHONORMAL_TOLERANCE, from_matrix  # noqa: E402
+from ._rotvec import from_rotvec, to_rotvec  # noqa: E402
+
+__all__ += [
+    "from_rotvec", "to_rotvec", "from_matrix", "from_euler", "to_euler", "exp", "log", "slerp",
+    "angle_between", "GimbalLockWarning", "GIMBAL_LOCK_THRESHOLD", "ORTHONORMAL_TOLERANCE",
+]

@@ -1,0 +1,286 @@
+r"""Euler angles for all twelve axis sequences (chapter 7), re-exported by :mod:`rotors.quaternion`.
+
+Sequences are scipy's strings: three letters from ``xyz``, lower case for **extrinsic**
+rotations (about the fixed axes), upper case for **intrinsic** ones (about the axes of the
+turning body), no two consecutive letters equal. With angles :math:`(\alpha, \beta, \gamma)`
+in the order of the string and :math:`q_a(\theta)` the quaternion of a turn about axis ``a``,
+
+- extrinsic ``"abc"``: :math:`q = q_c(\gamma)\,q_b(\beta)\,q_a(\alpha)` (first about fixed a);
+- intrinsic ``"ABC"``: :math:`q = q_A(\alpha)\,q_B(\beta)\,q_C(\gamma)`, which is the extrinsic
+  sequence ``"cba"`` with the angles reversed.
+
+Six sequences are proper Euler angles (first and last axis equal, ``"zxz"``) and six are
+Tait-Bryan angles (three different axes, ``"xyz"``, roll-pitch-yaw).
+
+Reading angles back (:func:`to_euler`) follows Bernardes and Viollet (2022, "Quaternion to
+Euler angles conversion: a direct, general and computationally efficient method", PLoS ONE
+17(11): e0276302). For the proper extrinsic sequence ``i, j, i`` with :math:`k` the third
+axis and :math:`\epsilon = \pm 1` the sign of the permutation :math:`(i, j, k)`, multiplying
+out the three factors gives, with :math:`\Sigma = (\alpha+\gamma)/2` and
+:math:`\Delta = (\gamma-\alpha)/2`,
+
+.. math::
+
+    q = \big[\cos\tfrac{\beta}{2}\cos\Sigma,\;
+             q_i = \cos\tfrac{\beta}{2}\sin\Sigma,\;
+             q_j = \sin\tfrac{\beta}{2}\cos\Delta,\;
+             q_k = \epsilon\sin\tfrac{\beta}{2}\sin\Delta\big],
+
+so :math:`\beta = 2\operatorname{atan2}(\sqrt{q_j^2+q_k^2}, \sqrt{s^2+q_i^2}) \in [0, \pi]`,
+:math:`\Sigma = \operatorname{atan2}(q_i, s)` and :math:`\Delta = \operatorname{atan2}(\epsilon
+q_k, q_j)`: three atan2 of exact components, accurate at every angle. A Tait-Bryan sequence
+``i, j, k`` becomes a proper one: a quarter-turn :math:`r` about :math:`j` takes the axis
+:math:`i` to :math:`\epsilon k`, so :math:`p = q_j(\tfrac{\pi}{2})\,q` is the proper sequence
+``i, j, i`` with angles :math:`(\alpha, \beta + \tfrac{\pi}{2}, \epsilon\gamma)`, and
+:math:`\sqrt2\,p = [s - q_j,\; q_i + \epsilon q_k,\; q_j + s,\; q_k - \epsilon q_i]` in the
+components :math:`(s, i, j, k)`.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _checks, quaternion
+from ._checks import FloatArray
+
+__all__ = ["from_euler", "to_euler", "GimbalLockWarning", "GIMBAL_LOCK_THRESHOLD"]
+
+#: :func:`to_euler` warns when the middle angle lies within this many radians of a value at
+#: which the first and third axes line up (0 or pi for proper sequences, +-pi/2 for
+#: Tait-Bryan ones); scipy warns in the same band.
+GIMBAL_LOCK_THRESHOLD = 1e-7
+
+#: Where the half middle angle is within this ratio of the lock (tan(beta/2) or its inverse
+#: below 2**-51), the first and third angles can no longer be told apart in float64: the third
+#: is set to zero, which moves the rotation by at most 2**-50 (4 ulp).
+_SNAP = 2.0**-51
+
+_AXES = "xyz"
+
+
+class GimbalLockWarning(UserWarning):
+    """Warning of :func:`~rotors.quaternion.to_euler` at or near gimbal lock.
+
+    There the first and third axes of the sequence (nearly) coincide, so only the sum or the
+    difference of the first and third angles is determined by the rotation. Filter it with
+    ``warnings.simplefilter("ignore", rotors.GimbalLockWarning)`` or catch it with
+    ``warnings.catch_warnings``.
+    """
+
+
+def _sequence(seq: object) -> tuple[tuple[int, int, int], bool]:
+    """Return the axis indices (0, 1, 2 for x, y, z) of ``seq`` and whether it is intrinsic."""
+    ok = (
+        isinstance(seq, str) and len(seq) == 3
+        and (seq.islower() or seq.isupper())
+        and all(ch in _AXES for ch in seq.lower())
+        and seq[0] != seq[1] and seq[1] != seq[2]
+    )
+    if not ok:
+        raise ValueError(
+            "seq must be three letters from 'xyz' (extrinsic) or 'XYZ' (intrinsic), one case, "
+            f"no two consecutive letters equal (such as 'xyz', 'ZYX', 'zxz'), got {seq!r}"
+        )
+    axes = tuple(_AXES.index(ch) for ch in seq.lower())
+    return axes, seq.isupper()  # type: ignore[return-value]
+
+
+# Hamilton product on 4-tuples of arrays in which a missing (zero) component is None, so
+# that the products of single-axis quaternions cost only their nonzero terms. Component r of
+# p q is the sum of sign * p[a] * q[b] over these (a, b, sign).
+_TABLE = (
+    ((0, 0, 1), (1, 1, -1), (2, 2, -1), (3, 3, -1)),
+    ((0, 1, 1), (1, 0, 1), (2, 3, 1), (3, 2, -1)),
+    ((0, 2, 1), (2, 0, 1), (3, 1, 1), (1, 3, -1)),
+    ((0, 3, 1), (3, 0, 1), (1, 2, 1), (2, 1, -1)),
+)
+
+
+def _sparse_product(p: tuple, q: tuple) -> tuple:
+    out = []
+    for terms in _TABLE:
+        total = None
+        for a, b, sign in terms:
+            if p[a] is None or q[b] is None:
+                continue
+            term = p[a] * q[b]
+            if total is None:
+                total = term if sign > 0 else -term
+            else:
+                total = total + term if sign > 0 else total - term
+        out.append(total)
+    return tuple(out)
+
+
+def _single_axis(axis: int, half: FloatArray) -> tuple:
+    q: list = [np.cos(half), None, None, None]
+    q[1 + axis] = np.sin(half)
+    return tuple(q)
+
+
+def from_euler(seq: str, angles: ArrayLike) -> FloatArray:
+    r"""Return the unit quaternion (canonical sign) of Euler ``angles`` about the axes of ``seq``.
+
+    ``seq`` is one of scipy's twelve sequences in either case (see the module notes):
+    extrinsic ``"abc"`` gives :math:`q = q_c(\gamma)\,q_b(\beta)\,q_a(\alpha)` (first
+    :math:`\alpha` about the fixed axis a, then :math:`\beta` about the fixed b, then
+    :math:`\gamma` about the fixed c); intrinsic ``"ABC"`` gives
+    :math:`q = q_A(\alpha)\,q_B(\beta)\,q_C(\gamma)` (about the body's axes, each turned by
+    the rotations before it). Each factor is :math:`[\cos\tfrac{\theta}{2},
+    \mathbf{e}\sin\tfrac{\theta}{2}]` for a coordinate axis :math:`\mathbf{e}`, and only the
+    nonzero terms of the two products are computed. Same convention as
+    ``scipy.spatial.transform.Rotation.from_euler(seq, angles)``, whose quaternion is the
+    scalar-last ``[x, y, z, s]``.
+
+    Parameters
+    ----------
+    seq : str
+        Three letters from ``"xyz"`` (extrinsic) or ``"XYZ"`` (intrinsic), no two consecutive
+        letters equal: ``"xyz"``, ``"ZYX"``, ``"zxz"``, ``"YXY"``, ...
+    angles : array_like, shape (..., 3)
+        Radians, in the order of ``seq``.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not such a string (``"XXY"``, ``"xYz"``, ``"xy"``, ``"abc"``), or
+        ``angles`` has a trailing axis not of length 3, NaN or inf, or is not real numbers.
+
+    Notes
+    -----
+    Accuracy: within 3 ulp (normwise) of the exact product of the three single-axis
+    quaternions of the given angles, for all twelve sequences and angles up to :math:`2\pi`;
+    tested against mpmath at 50 digits.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import quaternion as qt
+    >>> np.round(qt.from_euler("ZYX", [np.pi / 2, 0.0, 0.0]), 6)   # yaw 90 degrees
+    array([0.707107, 0.      , 0.      , 0.707107])
+    >>> np.round(qt.from_euler("xyz", [np.pi / 2, np.pi / 2, 0.0]), 6)
+    array([ 0.5,  0.5,  0.5, -0.5])
+    """
+    axes, intrinsic = _sequence(seq)
+    half = 0.5 * _checks.trailing(angles, 3, "angles")
+    first, second, third = (_single_axis(a, half[..., n]) for n, a in enumerate(axes))
+    if intrinsic:
+        q = _sparse_product(_sparse_product(first, second), third)
+    else:
+        q = _sparse_product(third, _sparse_product(second, first))
+    return quaternion.canonical(np.stack(q, axis=-1))
+
+
+def _wrap(angle: FloatArray) -> FloatArray:
+    """Bring angles in [-2 pi, 2 pi] into [-pi, pi]."""
+    return np.where(angle > np.pi, angle - 2.0 * np.pi, np.where(angle < -np.pi, angle + 2.0 * np.pi, angle))
+
+
+def to_euler(q: ArrayLike, seq: str) -> FloatArray:
+    r"""Return the Euler angles, in the order of ``seq``, of the rotation(s) of nonzero ``q``.
+
+    The inverse of :func:`from_euler`: ``from_euler(seq, to_euler(q, seq))`` is ``q`` up to
+    sign and rounding. The angles come straight from the components of ``q`` by three atan2
+    (Bernardes and Viollet, 2022; derived in the module notes), never by an arcsine or an
+    arccos of a matrix entry, so they are accurate at every angle. The ranges are scipy's
+    (``Rotation.as_euler``): the first and third angles in :math:`[-\pi, \pi]`, the middle one
+    in :math:`[0, \pi]` for proper sequences (``"zxz"``) and in :math:`[-\pi/2, \pi/2]` for
+    Tait-Bryan ones (``"xyz"``).
+
+    At gimbal lock the middle angle is 0 or :math:`\pi` (proper) or :math:`\pm\pi/2`
+    (Tait-Bryan): the first and third axes coincide, and only the sum or the difference of
+    the first and third angles is defined. Within ``GIMBAL_LOCK_THRESHOLD`` :math:`= 10^{-7}`
+    rad of it a :class:`~rotors.GimbalLockWarning` is issued. The angles returned still
+    reproduce the rotation to rounding: near the lock they are the exact (ill-conditioned)
+    split, and where the split can no longer be resolved in float64 (the middle angle within
+    about :math:`10^{-15}` of the lock) the third angle is set to zero, as scipy does, and the
+    first carries the rest. (scipy zeroes the third angle throughout its band of
+    :math:`10^{-7}`, which moves the rotation by up to about :math:`10^{-7}`.)
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4), nonzero
+        Any length: the rotation of :math:`q/|q|`; ``q`` and ``-q`` give the same angles.
+    seq : str
+        As for :func:`from_euler`.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid sequence; if ``q`` is the zero quaternion, has NaN or inf,
+        a trailing axis not of length 4, or is not real numbers.
+
+    Warns
+    -----
+    GimbalLockWarning
+        When the middle angle of any element is within ``GIMBAL_LOCK_THRESHOLD`` of the lock.
+
+    Notes
+    -----
+    Accuracy: every angle within 4 ulp of :math:`\pi` (an absolute bound, :math:`2^{-50}`
+    rad) of the exact angles of the given ``q``, and the angles reproduce ``q`` within 8 ulp
+    (normwise) at every rotation, at gimbal lock included; tested against mpmath at 50 digits.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import quaternion as qt
+    >>> q = qt.from_euler("ZYX", [0.3, -0.2, 0.1])
+    >>> np.round(qt.to_euler(q, "ZYX"), 12)
+    array([ 0.3, -0.2,  0.1])
+    >>> import warnings, rotors
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     angles = qt.to_euler(qt.from_euler("xyz", [0.3, np.pi / 2, 0.5]), "xyz")
+    >>> caught[0].category is rotors.GimbalLockWarning
+    True
+    >>> np.round(angles, 12) + 0.0   # only 0.3 - 0.5 is defined; the third angle is 0
+    array([-0.2       ,  1.57079633,  0.        ])
+    """
+    axes, intrinsic = _sequence(seq)
+    mantissa, _ = _checks.nonzero_quaternion(q)
+    ext = axes[::-1] if intrinsic else axes  # the extrinsic sequence of the same rotation
+    i, j = ext[0], ext[1]
+    k = 3 - i - j
+    eps = 1.0 if (j - i) % 3 == 1 else -1.0  # the sign of the permutation (i, j, k)
+    s, qi, qj, qk = (mantissa[..., n] for n in (0, 1 + i, 1 + j, 1 + k))
+    proper = ext[2] == i
+    if proper:
+        a, b, c, d = s, qi, qj, qk
+    else:  # sqrt(2) q_j(pi/2) q: the proper sequence i, j, i
+        a, b, c, d = s - qj, qi + eps * qk, qj + s, qk - eps * qi
+    outer, inner = np.hypot(a, b), np.hypot(c, d)
+    middle = 2.0 * np.arctan2(inner, outer)
+    total, half_diff = np.arctan2(b, a), np.arctan2(eps * d, c)
+    # At the lock, give the whole of the defined sum (or difference) to the first angle of the
+    # sequence: zero = +1 makes the extrinsic first angle zero, -1 the extrinsic third.
+    zero = 1.0 if intrinsic else -1.0
+    at_zero, at_pi = inner <= _SNAP * outer, outer <= _SNAP * inner
+    half_diff = np.where(at_zero, zero * total, half_diff)
+    total = np.where(at_pi, zero * half_diff, total)
+    first, third = _wrap(total - half_diff), _wrap(total + half_diff)
+    near = (middle <= GIMBAL_LOCK_THRESHOLD) | (middle >= np.pi - GIMBAL_LOCK_THRESHOLD)
+    if not proper:
+        middle = middle - 0.5 * np.pi
+        third = eps * third
+    if np.any(near):
+        warnings.warn(
+            f"gimbal lock in to_euler(q, {seq!r}): the middle angle is within "
+            f"{GIMBAL_LOCK_THRESHOLD:g} rad of a value where the first and third axes coincide; "
+            "the angles reproduce the rotation, but the first and third are not determined "
+            "separately",
+            GimbalLockWarning, stacklevel=2,
+        )
+    angles = (third, middle, first) if intrinsic else (first, middle, third)
+    return np.stack(angles, axis=-1) + 0.0

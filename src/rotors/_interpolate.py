@@ -1,0 +1,297 @@
+r"""Exponential, logarithm and interpolation of quaternions (chapter 8), re-exported by :mod:`rotors.quaternion`.
+
+The unit quaternion of a turn by :math:`\theta` about :math:`\mathbf{k}` is the exponential
+:math:`e^{[0, \mathbf{k}\theta/2]} = [\cos\tfrac{\theta}{2}, \mathbf{k}\sin\tfrac{\theta}{2}]`, just
+as :math:`e^{i\theta}` is the rotor of the plane, and :func:`log` undoes it. Spherical linear
+interpolation walks from :math:`q_0` to :math:`q_1` along the great circle of the unit sphere in
+four dimensions, :math:`q(t) = q_0\,(q_0^{*}q_1)^{t}`: a turn about one fixed axis at constant
+angular speed.
+
+Every angle here is an :math:`\operatorname{atan2}` of two lengths, never an arccos, and every
+quotient :math:`\sin(x)/x` is evaluated as written (it has no cancellation) with its limit 1 at
+:math:`x = 0`; so the functions keep their relative accuracy down to the tiniest angles.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _checks
+from ._checks import FloatArray
+
+__all__ = ["exp", "log", "slerp", "angle_between"]
+
+_LN2 = float(np.log(2.0))
+
+
+def _sinc(x: FloatArray) -> FloatArray:
+    """Return sin(x) / x, and 1 where x is 0 (exact to rounding everywhere: no cancellation)."""
+    with np.errstate(invalid="ignore"):  # 0 / 0, replaced by the limit
+        return np.where(x == 0.0, 1.0, np.sin(x) / x)
+
+
+def exp(q: ArrayLike) -> FloatArray:
+    r"""Return the exponential :math:`e^{q}` of quaternion(s) ``q`` (any, not only pure or unit ones).
+
+    For :math:`q = [s, \mathbf{u}]` with :math:`\theta = |\mathbf{u}|`,
+
+    .. math::
+
+        e^{q} = e^{s}\,\Big[\cos\theta,\; \mathbf{u}\,\frac{\sin\theta}{\theta}\Big],
+
+    the series :math:`\sum_n q^n/n!` summed in closed form (the real part commutes with
+    everything, and :math:`[0,\mathbf{u}]^2 = -\theta^2`). The factor
+    :math:`\sin\theta/\theta` is 1 at :math:`\theta = 0`. For a pure quaternion
+    :math:`[0, \mathbf{k}\theta/2]` the result is the unit quaternion of a turn by
+    :math:`\theta` about :math:`\mathbf{k}`. The sign is not canonicalised: ``exp`` is a
+    function of quaternions, not of rotations.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Raises
+    ------
+    ValueError
+        If ``q`` has NaN or inf, a trailing axis not of length 4, or is not made of real
+        numbers; or if :math:`e^{s}` overflows float64 (:math:`s > 709.78`).
+
+    Notes
+    -----
+    Accuracy: within 3 ulp of :math:`|e^{q}| = e^{s}` (normwise) of the exact exponential of
+    the given ``q``, for :math:`|\mathbf{u}|` from 0 to :math:`10^{3}` and :math:`|s| \le 700`;
+    tested against mpmath at 50 digits.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import quaternion as qt
+    >>> qt.exp([0.0, 0.0, 0.0, np.pi / 4])   # a quarter-turn about z
+    array([0.70710678, 0.        , 0.        , 0.70710678])
+    >>> qt.exp([1.0, 0.0, 0.0, 0.0])
+    array([2.71828183, 0.        , 0.        , 0.        ])
+    """
+    arr = _checks.quaternion(q)
+    u = arr[..., 1:]
+    theta = _checks.row_norm(u)
+    with np.errstate(over="ignore"):
+        scale = np.exp(arr[..., 0])
+    _checks.finite_result(scale, "exp(q)")
+    return np.concatenate([(scale * np.cos(theta))[..., None], u * (scale * _sinc(theta))[..., None]], axis=-1)
+
+
+def log(q: ArrayLike) -> FloatArray:
+    r"""Return the natural logarithm of nonzero quaternion(s) ``q`` (any length), the inverse of :func:`exp`.
+
+    For :math:`q = [s, \mathbf{u}]`,
+
+    .. math::
+
+        \log q = \Big[\ln|q|,\; \frac{\mathbf{u}}{|\mathbf{u}|}\operatorname{atan2}(|\mathbf{u}|, s)\Big],
+
+    the principal value: the vector part has length in :math:`[0, \pi]`. So for a unit
+    quaternion of a turn by :math:`\theta \le \pi` about :math:`\mathbf{k}` (with :math:`s \ge 0`),
+    :math:`\log q = [0, \mathbf{k}\theta/2]`. On the negative real axis (:math:`\mathbf{u} = 0`,
+    :math:`s < 0`) the direction is undefined; the x axis is used, as everywhere in the package:
+    :math:`\log[-1, \mathbf{0}] = [0, \pi, 0, 0]`. The angle is an atan2 of two lengths (never
+    :math:`\arccos(s/|q|)`), and :math:`\ln|q|` is taken from a power-of-two scaling of ``q``, so
+    neither overflows nor underflows for any float64 ``q``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4), nonzero
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Raises
+    ------
+    ValueError
+        If ``q`` is the zero quaternion (:math:`\ln 0` is undefined), has NaN or inf, a trailing
+        axis not of length 4, or is not made of real numbers.
+
+    Notes
+    -----
+    Accuracy: the vector part within 2 ulp of its length, the real part within 2 ulp of
+    :math:`\max(1, |\ln|q||)` (an absolute bound near :math:`|q| = 1`, where :math:`\ln|q|`
+    is tiny), for every angle from :math:`10^{-15}` to :math:`\pi`; tested against mpmath at 50
+    digits.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import quaternion as qt
+    >>> np.round(qt.log(qt.from_axis_angle([0.0, 0.0, 1.0], 1.0)), 12) + 0.0
+    array([0. , 0. , 0. , 0.5])
+    >>> np.round(qt.log([-1.0, 0.0, 0.0, 0.0]), 12)   # the x axis by convention
+    array([0.        , 3.14159265, 0.        , 0.        ])
+    """
+    mantissa, exponent = _checks.nonzero_quaternion(q)
+    s, u = mantissa[..., 0], mantissa[..., 1:]
+    n = _checks.row_norm(u)
+    angle = np.arctan2(n, s)
+    real = 0.5 * np.log(s * s + n * n) + exponent * _LN2
+    has_axis = n > 0.0
+    factor = np.divide(angle, n, out=np.zeros_like(angle), where=has_axis)
+    vector = u * factor[..., None]
+    vector[..., 0] += np.where(has_axis, 0.0, angle)  # on the real axis: angle 0 or pi, along x
+    return np.concatenate([real[..., None], vector], axis=-1) + 0.0
+
+
+def _unit_pair(q0: ArrayLike, q1: ArrayLike, names: tuple[str, str]) -> tuple[FloatArray, FloatArray]:
+    """Return ``q0`` and ``q1`` as unit quaternions, of one broadcast leading shape."""
+    a = _checks.unit_rows(_checks.nonzero_quaternion(q0, names[0])[0])
+    b = _checks.unit_rows(_checks.nonzero_quaternion(q1, names[1])[0])
+    shape = _checks.batch_shape(a.shape[:-1], b.shape[:-1], names=" and ".join(names))
+    return np.broadcast_to(a, shape + (4,)), np.broadcast_to(b, shape + (4,))
+
+
+def slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> FloatArray:
+    r"""Interpolate from rotation ``q0`` (at ``t = 0``) to rotation ``q1`` (at ``t = 1``) along the short path.
+
+    Both ends are normalised, and ``q1`` is replaced by :math:`-q_1` (the same rotation) when
+    :math:`q_0\cdot q_1 < 0`, so that the path turns by at most :math:`\pi`. With
+    :math:`\Omega \in [0, \tfrac{\pi}{2}]` the angle between the two unit 4-vectors,
+
+    .. math::
+
+        q(t) = \frac{\sin((1-t)\Omega)}{\sin\Omega}\,q_0 + \frac{\sin(t\Omega)}{\sin\Omega}\,q_1
+             = q_0\,(q_0^{*}q_1)^{t},
+
+    a turn about one fixed axis at constant angular speed: the rotation angle between
+    :math:`q(t_1)` and :math:`q(t_2)` is :math:`|t_2 - t_1|` times that between the ends.
+    :math:`\Omega = 2\operatorname{atan2}(|q_1 - q_0|, |q_1 + q_0|)`, accurate for nearly equal
+    ends, and each coefficient is evaluated as :math:`(1-t)\,\mathrm{sinc}((1-t)\Omega) /
+    \mathrm{sinc}\,\Omega` with :math:`\mathrm{sinc}\,x = \sin(x)/x`, which has no division by a
+    vanishing :math:`\sin\Omega`: equal ends give :math:`q_0` for every ``t``. Nearly opposite
+    ends (:math:`q_1 \approx -q_0`, the same rotation) are nearly equal after the sign flip.
+    ``t`` outside :math:`[0, 1]` extrapolates along the same great circle.
+
+    Parameters
+    ----------
+    q0, q1 : array_like, shape (..., 4), nonzero
+    t : array_like, shape (...)
+        Interpolation parameters. The leading shapes of ``q0``, ``q1`` and the shape of ``t``
+        broadcast together element-wise: one pair of ends with ``t`` of shape (n,) gives n
+        quaternions, shape (n, 4).
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        Unit quaternions: ``q0 / |q0|`` at ``t = 0`` and :math:`\pm` ``q1 / |q1|`` at ``t = 1``
+        (the sign that continues the path from ``q0``).
+
+    Raises
+    ------
+    ValueError
+        If ``q0`` or ``q1`` is the zero quaternion; on NaN or inf in any argument, a trailing
+        axis not of length 4, shapes that do not broadcast, or input that is not real numbers.
+
+    Notes
+    -----
+    Accuracy: within 4 ulp (normwise) of the exact slerp of the normalised ends, for end
+    points from nearly equal (:math:`\Omega = 10^{-15}`) to nearly opposite, and
+    :math:`t \in [0, 1]`; tested against mpmath at 50 digits.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import quaternion as qt
+    >>> q0 = [1.0, 0.0, 0.0, 0.0]
+    >>> q1 = qt.from_axis_angle([0.0, 0.0, 1.0], np.pi / 2)
+    >>> q = qt.slerp(q0, q1, [0.0, 0.5, 1.0])
+    >>> np.round(q, 6)
+    array([[1.      , 0.      , 0.      , 0.      ],
+           [0.92388 , 0.      , 0.      , 0.382683],
+           [0.707107, 0.      , 0.      , 0.707107]])
+    >>> np.round(qt.angle_between(q0, q), 12).tolist()   # 0, 45 and 90 degrees
+    [0.0, 0.785398163397, 1.570796326795]
+    """
+    a, b = _unit_pair(q0, q1, ("q0", "q1"))
+    tt = _checks.finite(t, "t")
+    shape = _checks.batch_shape(a.shape[:-1], tt.shape, names="q0, q1 and t")
+    flip = np.einsum("...i,...i->...", a, b) < 0.0
+    b = np.where(flip[..., None], -b, b)
+    omega = 2.0 * np.arctan2(_checks.row_norm(b - a), _checks.row_norm(b + a))
+    rest = 1.0 - tt
+    scale = 1.0 / _sinc(omega)
+    c0 = rest * _sinc(rest * omega) * scale
+    c1 = tt * _sinc(tt * omega) * scale
+    out = c0[..., None] * a + c1[..., None] * b
+    return np.broadcast_to(out, shape + (4,)) + 0.0
+
+
+def angle_between(p: ArrayLike, q: ArrayLike) -> FloatArray:
+    r"""Return the angle in :math:`[0, \pi]` of the rotation that takes rotation ``p`` to rotation ``q``.
+
+    That rotation is :math:`d = p^{*}q` (so :math:`q = p\,d`; :math:`q\,p^{*}`, which gives
+    :math:`q = (q p^{*})\,p`, has the same angle), and its angle is
+
+    .. math::
+
+        \theta = 2\operatorname{atan2}\big(|\operatorname{vec}(p^{*}q)|,\; |p\cdot q|\big),
+
+    where :math:`p\cdot q` is the scalar part of :math:`p^{*}q`. The absolute value makes
+    ``q`` and ``-q`` (one rotation) give one angle, at most :math:`\pi`. The vector part is
+    computed as :math:`\operatorname{vec}(p^{*}(q \mp p))` (equal, because
+    :math:`\operatorname{vec}(p^{*}p) = 0`, with the sign of :math:`p\cdot q`): for nearly equal
+    rotations the difference :math:`q \mp p` is exact, so the small angle keeps its relative
+    accuracy instead of being the rounding noise of a difference of products. Neither ``p``
+    nor ``q`` need be unit: the angle depends only on their directions.
+
+    Parameters
+    ----------
+    p, q : array_like, shape (..., 4), nonzero
+        Leading axes broadcast element-wise.
+
+    Returns
+    -------
+    ndarray, shape (...)
+
+    Raises
+    ------
+    ValueError
+        If ``p`` or ``q`` is the zero quaternion; on NaN or inf, a trailing axis not of length
+        4, leading shapes that do not broadcast, or input that is not real numbers.
+
+    Notes
+    -----
+    Accuracy: for ``p`` and ``q`` of equal length (unit quaternions in particular) within 4 ulp of the exact angle between the given
+    quaternions for every angle from :math:`10^{-12}` to :math:`\pi`; for other lengths, an
+    absolute error of a few :math:`\varepsilon` (their directions then carry the rounding of
+    the scale). Tested against mpmath at 50 digits.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import quaternion as qt
+    >>> p = qt.from_axis_angle([1.0, 0.0, 0.0], 0.25)
+    >>> q = qt.from_axis_angle([1.0, 0.0, 0.0], 1.75)
+    >>> float(np.round(qt.angle_between(p, q), 12))
+    1.5
+    >>> float(qt.angle_between([1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, -2.0]))   # a half-turn
+    3.141592653589793
+    """
+    a, ea = _checks.nonzero_quaternion(p, "p")
+    b, eb = _checks.nonzero_quaternion(q, "q")
+    _checks.batch_shape(a.shape[:-1], b.shape[:-1], names="p and q")
+    # One scale for both rows where their scales are within a factor 2 (unit p and q whose
+    # largest components straddle a power of two), so that q - p stays exact and small.
+    shift = eb - ea
+    b = np.where((np.abs(shift) <= 1)[..., None], np.ldexp(b, shift[..., None]), b)
+    sa, xa, ya, za = np.moveaxis(a, -1, 0)
+    dot = np.einsum("...i,...i->...", a, b) if a.shape == b.shape else (a * b).sum(axis=-1)
+    d = b - np.where((dot < 0.0)[..., None], -a, a)  # q -+ p: exact for nearly equal rotations
+    ds, dx, dy, dz = np.moveaxis(d, -1, 0)
+    # vec(p* d) = s_p d_u - d_s u_p - u_p x d_u
+    wx = sa * dx - ds * xa - (ya * dz - za * dy)
+    wy = sa * dy - ds * ya - (za * dx - xa * dz)
+    wz = sa * dz - ds * za - (xa * dy - ya * dx)
+    w = _checks.row_norm(np.stack([wx, wy, wz], axis=-1))
+    return (2.0 * np.arctan2(w, np.abs(dot)))[()]

@@ -1,0 +1,144 @@
+r"""From a rotation matrix back to a quaternion (chapters 6 and 7), re-exported by :mod:`rotors.quaternion`.
+
+The matrix of a unit quaternion :math:`q = [s, x, y, z]` (see
+:func:`~rotors.quaternion.to_matrix`) holds the ten products :math:`4q_iq_j` in sums and
+differences of its entries: with :math:`t = R_{00} + R_{11} + R_{22}`,
+
+.. math::
+
+    4\,q q^{\mathsf T} = \begin{pmatrix}
+        1 + t & R_{21} - R_{12} & R_{02} - R_{20} & R_{10} - R_{01} \\
+        R_{21} - R_{12} & 1 + 2R_{00} - t & R_{01} + R_{10} & R_{02} + R_{20} \\
+        R_{02} - R_{20} & R_{01} + R_{10} & 1 + 2R_{11} - t & R_{12} + R_{21} \\
+        R_{10} - R_{01} & R_{02} + R_{20} & R_{12} + R_{21} & 1 + 2R_{22} - t
+    \end{pmatrix}.
+
+Any row of it is :math:`4q_i\,q`, so any row divided by its length is :math:`\pm q`; the row
+with the largest diagonal entry (Shepperd's choice, the largest of :math:`t, R_{00}, R_{11},
+R_{22}`) has :math:`4q_i^2 \ge 1`, so that no rotation ever divides by a small number.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _checks, quaternion
+from ._checks import FloatArray
+
+__all__ = ["from_matrix", "ORTHONORMAL_TOLERANCE"]
+
+#: Largest entry of :math:`|R^{\mathsf T}R - I|` that :func:`from_matrix` accepts. A rotation
+#: printed to seven significant digits has entries off by at most 5e-8, so
+#: :math:`R^{\mathsf T}R - I` by at most about 2e-7: accepted. A matrix 1e-4 from orthonormal
+#: has entries of :math:`R^{\mathsf T}R - I` near 1e-4: refused.
+ORTHONORMAL_TOLERANCE = 1e-6
+
+
+def from_matrix(R: ArrayLike) -> FloatArray:
+    r"""Return the unit quaternion (canonical sign, :math:`s \ge 0`) of rotation matrix (matrices) ``R``.
+
+    ``R`` acts on column vectors, as the matrix of :func:`~rotors.quaternion.to_matrix`, so
+    ``from_matrix(to_matrix(q))`` is ``q`` up to sign. With :math:`t = R_{00} + R_{11} + R_{22}`,
+    the entries of :math:`R` give the symmetric matrix
+
+    .. math::
+
+        4\,q q^{\mathsf T} = \begin{pmatrix}
+            1 + t & R_{21} - R_{12} & R_{02} - R_{20} & R_{10} - R_{01} \\
+            R_{21} - R_{12} & 1 + 2R_{00} - t & R_{01} + R_{10} & R_{02} + R_{20} \\
+            R_{02} - R_{20} & R_{01} + R_{10} & 1 + 2R_{11} - t & R_{12} + R_{21} \\
+            R_{10} - R_{01} & R_{02} + R_{20} & R_{12} + R_{21} & 1 + 2R_{22} - t
+        \end{pmatrix},
+
+    and its row :math:`i` with the largest diagonal entry
+    :math:`4q_i^2` (Shepperd's choice: the largest of the trace and the three diagonal entries
+    of ``R``) is divided by its length:
+
+    .. math::
+
+        q = \pm\frac{(4 q_i q_s,\, 4 q_i q_x,\, 4 q_i q_y,\, 4 q_i q_z)}
+                   {|(4 q_i q_s,\, 4 q_i q_x,\, 4 q_i q_y,\, 4 q_i q_z)|},
+        \qquad 4q_i^2 \ge 1,
+
+    so no division is by a small number, for every rotation including half-turns.
+
+    ``R`` must be a rotation: orthonormal within a tolerance, the largest entry of
+    :math:`|R^{\mathsf T}R - I|` at most ``ORTHONORMAL_TOLERANCE`` :math:`= 10^{-6}` (a
+    rotation printed to seven significant digits passes, a matrix :math:`10^{-4}` from
+    orthonormal does not), and :math:`\det R > 0`. A matrix within the tolerance is not
+    orthogonalised first; its quaternion is the chosen row normalised to unit length, the
+    rotation of a matrix at most about the tolerance away from ``R`` (exactly ``R`` when ``R``
+    is a rotation). A matrix further off is refused, never silently repaired.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices acting on column vectors.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        Unit quaternions, scalar first, canonical sign.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` has a shape other than (..., 3, 3), NaN or inf, or input that is not real
+        numbers; if :math:`R^{\mathsf T}R` differs from the identity by more than the
+        tolerance (the message gives the deviation); or if :math:`\det R \le 0` (a reflection,
+        or a singular matrix).
+
+    Notes
+    -----
+    Accuracy: within 4 ulp (normwise) of the exact quaternion of the rotation matrix that the
+    given float matrix rounds, for every rotation, including half-turns and matrices from
+    long chains of products; tested against the dominant eigenvector of the 4×4 matrix of
+    Bar-Itzhack's method at 50 digits (mpmath).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import quaternion as qt
+    >>> qt.from_matrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]])   # a quarter-turn about z
+    array([0.70710678, 0.        , 0.        , 0.70710678])
+    >>> qt.from_matrix(np.diag([-1.0, -1.0, 1.0]))           # a half-turn about z
+    array([0., 0., 0., 1.])
+    >>> qt.from_matrix(np.diag([1.0, 1.0, -1.0]))
+    Traceback (most recent call last):
+    ...
+    ValueError: R is not a rotation: det(R) <= 0 (a reflection or a singular matrix)
+    """
+    arr = _checks.numeric(R, "R")
+    if arr.ndim < 2 or arr.shape[-2:] != (3, 3):
+        raise ValueError(f"R must have shape (..., 3, 3), got shape {arr.shape}")
+    _checks.require_finite(arr, "R")
+    shape = arr.shape[:-2]
+    m = arr.reshape(shape + (9,))
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = np.moveaxis(m, -1, 0)
+    # Orthonormal columns: the six distinct entries of R^T R - I.
+    deviation = np.maximum.reduce([
+        np.abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0),
+        np.abs(r01 * r01 + r11 * r11 + r21 * r21 - 1.0),
+        np.abs(r02 * r02 + r12 * r12 + r22 * r22 - 1.0),
+        np.abs(r00 * r01 + r10 * r11 + r20 * r21),
+        np.abs(r00 * r02 + r10 * r12 + r20 * r22),
+        np.abs(r01 * r02 + r11 * r12 + r21 * r22),
+    ])
+    worst = float(np.max(deviation, initial=0.0))
+    if worst > ORTHONORMAL_TOLERANCE:
+        raise ValueError(
+            f"R is not a rotation: R^T R differs from the identity by {worst:.2g} "
+            f"(tolerance {ORTHONORMAL_TOLERANCE:g}); it is not orthonormalised silently"
+        )
+    det = r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20) + r02 * (r10 * r21 - r11 * r20)
+    if np.any(det <= 0.0):
+        raise ValueError("R is not a rotation: det(R) <= 0 (a reflection or a singular matrix)")
+    trace = r00 + r11 + r22
+    a, b, c = r21 - r12, r02 - r20, r10 - r01
+    d, e, f = r01 + r10, r02 + r20, r12 + r21
+    d0, d1, d2, d3 = 1.0 + trace, 1.0 + 2.0 * r00 - trace, 1.0 + 2.0 * r11 - trace, 1.0 + 2.0 * r22 - trace
+    rows = np.stack([d0, a, b, c, a, d1, d, e, b, d, d2, f, c, e, f, d3], axis=-1).reshape(shape + (4, 4))
+    best = np.argmax(np.stack([d0, d1, d2, d3], axis=-1), axis=-1)
+    row = np.take_along_axis(rows, best[..., None, None], axis=-2)[..., 0, :]
+    return quaternion.canonical(row / np.sqrt(np.einsum("...i,...i->...", row, row))[..., None])
