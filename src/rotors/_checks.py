@@ -20,11 +20,12 @@ IntArray = NDArray[np.int64]
 def numeric(x: ArrayLike, name: str, *, dtype: type = np.float64) -> NDArray:
     """Return ``x`` as an array of ``dtype``, raising ValueError if it is not made of numbers.
 
-    Strings are refused (numpy would parse them), and so are complex numbers where ``dtype`` is real.
+    Strings are refused (numpy would parse them), and so are booleans (a mask passed by mistake
+    is no coordinate), object arrays, and complex numbers where ``dtype`` is real.
     """
     raw = np.asarray(x)
     is_complex = np.dtype(dtype).kind == "c"
-    if raw.dtype.kind not in ("biufc" if is_complex else "biuf"):
+    if raw.dtype.kind not in ("iufc" if is_complex else "iuf"):
         raise ValueError(f"{name} must be {'numbers' if is_complex else 'real numbers'}, got {x!r}")
     return raw.astype(dtype, copy=False)
 

@@ -63,7 +63,7 @@ def exp(q: ArrayLike) -> FloatArray:
 
     Notes
     -----
-    Accuracy: within 3 ulp of :math:`|e^{q}| = e^{s}` (normwise) of the exact exponential of
+    Accuracy: within 4 ulp of :math:`|e^{q}| = e^{s}` (normwise) of the exact exponential of
     the given ``q``, for :math:`|\mathbf{u}|` from 0 to :math:`10^{3}` and :math:`|s| \le 700`;
     tested against mpmath at 50 digits.
 

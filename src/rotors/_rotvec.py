@@ -57,8 +57,9 @@ def from_rotvec(r: ArrayLike) -> FloatArray:
     Notes
     -----
     Accuracy: within 2 ulp (normwise, :math:`2\varepsilon`) of the exact quaternion of the
-    given vector for every length from :math:`10^{-300}` to :math:`10^{3}`, tested against
-    mpmath at 50 digits.
+    given vector for every length from :math:`10^{-300}` to :math:`2\pi`, and within
+    :math:`2|\mathbf{r}|` ulp beyond (the rounding of :math:`|\mathbf{r}|` itself, turned into
+    an angle error); tested against mpmath at 50 digits.
 
     Examples
     --------
