@@ -70,6 +70,8 @@ class GimbalLockWarning(UserWarning):
     ``warnings.catch_warnings``.
     """
 
+    __module__ = "rotors"  # its public name: rotors.GimbalLockWarning
+
 
 def _sequence(seq: object) -> tuple[tuple[int, int, int], bool]:
     """Return the axis indices (0, 1, 2 for x, y, z) of ``seq`` and whether it is intrinsic."""
@@ -253,7 +255,7 @@ def to_euler(q: ArrayLike, seq: str) -> FloatArray:
     array([-0.2       ,  1.57079633,  0.        ])
     """
     axes, intrinsic = _sequence(seq)
-    mantissa, _ = _checks.nonzero_quaternion(q)
+    mantissa = quaternion.canonical(_checks.nonzero_quaternion(q)[0])  # q and -q: the same bits
     ext = axes[::-1] if intrinsic else axes  # the extrinsic sequence of the same rotation
     i, j = ext[0], ext[1]
     k = 3 - i - j

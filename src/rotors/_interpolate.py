@@ -220,9 +220,9 @@ def slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> FloatArray:
     b = np.where(flip[..., None], -b, b)
     omega = 2.0 * np.arctan2(_checks.row_norm(b - a), _checks.row_norm(b + a))
     rest = 1.0 - tt
-    scale = 1.0 / _sinc(omega)
-    c0 = rest * _sinc(rest * omega) * scale
-    c1 = tt * _sinc(tt * omega) * scale
+    base = _sinc(omega)  # >= 2 / pi: Omega <= pi / 2 after the flip
+    c0 = rest * (_sinc(rest * omega) / base)  # exactly 1 at t = 0, and 0 at t = 1
+    c1 = tt * (_sinc(tt * omega) / base)
     out = c0[..., None] * a + c1[..., None] * b
     return np.broadcast_to(out, shape + (4,)) + 0.0
 

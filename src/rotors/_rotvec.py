@@ -136,7 +136,7 @@ def to_rotvec(q: ArrayLike) -> FloatArray:
     s, u = arr[..., 0], arr[..., 1:]
     n = _checks.row_norm(u)
     small = n < _SERIES * s
-    with np.errstate(divide="ignore", invalid="ignore"):  # the branch not taken may divide by 0
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # in the branch not taken
         ratio = n / s
         factor = np.where(small, (2.0 - (2.0 / 3.0) * ratio * ratio) / s, 2.0 * np.arctan2(n, s) / n)
     return u * factor[..., None]

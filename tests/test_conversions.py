@@ -1,0 +1,181 @@
+"""from_matrix, from_rotvec and to_rotvec against scipy, sympy and published cases; round trips."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import given
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
+from scipy.spatial.transform import Rotation
+from sympy.algebras.quaternion import Quaternion
+
+from rotors import _blocks
+from rotors import quaternion as qt
+
+quats = arrays(np.float64, 4, elements=st.floats(-10, 10, allow_nan=False)).filter(
+    lambda q: np.linalg.norm(q) > 1e-3
+)
+rotvecs = arrays(np.float64, 3, elements=st.floats(-3, 3, allow_nan=False)).filter(
+    lambda r: np.linalg.norm(r) < math.pi - 1e-6
+)
+rng = np.random.default_rng(7)
+
+
+def scalar_first(scipy_quat):
+    """scipy's quaternions are scalar last, [x, y, z, s]; ours are [s, x, y, z]."""
+    return np.roll(scipy_quat, 1, axis=-1)
+
+
+def assert_same_rotation(p, q, atol=1e-15):
+    p, q = np.asarray(p), np.asarray(q)
+    assert min(np.abs(p - q).max(), np.abs(p + q).max()) <= atol
+
+
+# --- from_matrix -----------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("n", [1, 6, _blocks.BLOCK_ROWS + 3])
+def test_from_matrix_matches_scipy(n):
+    R = Rotation.random(n, random_state=3).as_matrix()
+    ref = Rotation.from_matrix(R).as_quat(canonical=True)
+    np.testing.assert_allclose(qt.from_matrix(R), scalar_first(ref), atol=2e-16 * 4)
+
+
+@pytest.mark.parametrize(
+    "R, q",
+    [
+        (np.eye(3), [1, 0, 0, 0]),
+        ([[0, -1, 0], [1, 0, 0], [0, 0, 1]], [math.sqrt(0.5), 0, 0, math.sqrt(0.5)]),  # 90 deg about z
+        ([[0, 0, 1], [1, 0, 0], [0, 1, 0]], [0.5, 0.5, 0.5, 0.5]),   # 120 deg about (1, 1, 1)
+        (np.diag([1.0, -1, -1]), [0, 1, 0, 0]),                        # half-turns: s = 0
+        (np.diag([-1.0, 1, -1]), [0, 0, 1, 0]),
+        (np.diag([-1.0, -1, 1]), [0, 0, 0, 1]),
+        ([[0, 1, 0], [1, 0, 0], [0, 0, -1]], [0, math.sqrt(0.5), math.sqrt(0.5), 0]),
+        ([[-1 / 3, 2 / 3, 2 / 3], [2 / 3, -1 / 3, 2 / 3], [2 / 3, 2 / 3, -1 / 3]],
+         [0, 1 / math.sqrt(3), 1 / math.sqrt(3), 1 / math.sqrt(3)]),  # half-turn about (1, 1, 1)
+    ],
+)
+def test_from_matrix_published_cases(R, q):
+    np.testing.assert_allclose(qt.from_matrix(R), q, atol=4e-16)
+
+
+@pytest.mark.parametrize("q", [(1, 2, 3, 4), (2, -1, 0, 3), (5, 0, 0, 0), (1, -3, 1, 7)])
+def test_from_matrix_matches_sympy_from_rotation_matrix(q):
+    """sympy's Quaternion.from_rotation_matrix on the exact (rational) matrix of q.
+
+    (sympy takes the signs of x, y, z from differences of entries, which vanish at half-turns,
+    s = 0: it returns the zero quaternion there, so half-turns are checked against the
+    published cases above instead.)
+    """
+    exact = Quaternion(*q)
+    M = exact.to_rotation_matrix()
+    ref = Quaternion.from_rotation_matrix(M)
+    ref = np.array([float(sp.N(c, 30)) for c in (ref.a, ref.b, ref.c, ref.d)])
+    R = np.array(M.evalf(30).tolist(), dtype=float)
+    assert_same_rotation(qt.from_matrix(R), ref, atol=1e-15)
+    assert_same_rotation(qt.from_matrix(R), np.array(q) / np.linalg.norm(q), atol=1e-15)
+
+
+@given(quats)
+def test_from_matrix_of_to_matrix_is_q_up_to_sign_with_s_nonnegative(q):
+    back = qt.from_matrix(qt.to_matrix(q))
+    assert back[0] >= 0.0
+    assert_same_rotation(back, q / np.linalg.norm(q), atol=1e-15)
+    np.testing.assert_allclose(qt.to_matrix(back), qt.to_matrix(q), atol=1e-15)
+
+
+def test_from_matrix_accepts_a_rotation_printed_to_seven_digits():
+    for R in Rotation.random(200, random_state=5).as_matrix():
+        printed = np.array([[float(f"{x:.7g}") for x in row] for row in R])
+        q = qt.from_matrix(printed)
+        np.testing.assert_allclose(qt.to_matrix(q), R, atol=3e-7)
+
+
+@pytest.mark.parametrize(
+    "perturb",
+    [
+        lambda R: R * (1 + 1e-4),                               # scaled: not orthonormal
+        lambda R: R + np.array([[1e-4, 0, 0], [0, 0, 0], [0, 0, 0]]) * np.sign(R[0, 0]),
+        lambda R: R @ np.array([[1, 1e-4, 0], [0, 1, 0], [0, 0, 1]]),  # sheared
+        lambda R: R + 1e-4 * np.eye(3) * np.sign(np.diag(R)),
+    ],
+)
+def test_from_matrix_refuses_a_matrix_1e_4_from_orthonormal(perturb):
+    for R in Rotation.random(20, random_state=9).as_matrix():
+        with pytest.raises(ValueError, match=r"R is not a rotation: R\^T R differs from the identity"):
+            qt.from_matrix(perturb(R))
+
+
+def test_from_matrix_refuses_one_bad_matrix_in_a_batch():
+    R = Rotation.random(50, random_state=2).as_matrix()
+    R[17, 2] *= -1  # a reflection
+    with pytest.raises(ValueError, match=r"det\(R\) <= 0"):
+        qt.from_matrix(R)
+
+
+def test_from_matrix_within_tolerance_is_the_normalised_branch_row():
+    """A matrix slightly off (2e-7) is accepted and gives a unit quaternion near the rotation."""
+    R = Rotation.random(random_state=4).as_matrix()
+    off = R + 1e-7 * np.array([[1, -1, 0], [0, 1, 1], [1, 0, -1]])
+    q = qt.from_matrix(off)
+    assert abs(np.linalg.norm(q) - 1) <= 4e-16
+    np.testing.assert_allclose(qt.to_matrix(q), R, atol=5e-7)
+
+
+# --- rotation vectors ------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("n", [1, 9, _blocks.BLOCK_ROWS + 1])
+def test_rotvec_matches_scipy(n):
+    r = rng.normal(size=(n, 3))
+    ref = scalar_first(Rotation.from_rotvec(r).as_quat(canonical=True))
+    np.testing.assert_allclose(qt.from_rotvec(r), ref, atol=1e-15)
+    q = rng.normal(size=(n, 4))
+    np.testing.assert_allclose(qt.to_rotvec(q), Rotation.from_quat(q, scalar_first=True).as_rotvec(), atol=4e-15)
+
+
+@pytest.mark.parametrize("q", [(1, 2, 3, 4), (3, 0, 0, 4), (0, 1, 1, 1), (7, -1, 0, 0)])
+def test_to_rotvec_matches_sympy_to_axis_angle(q):
+    (x, y, z), angle = Quaternion(*q).to_axis_angle()
+    ref = np.array([float(c) for c in (x, y, z)]) * float(angle)
+    if float(angle) > math.pi:  # sympy's angle lies in [0, 2 pi)
+        ref = ref / float(angle) * (float(angle) - 2 * math.pi)
+    np.testing.assert_allclose(qt.to_rotvec(q), ref, atol=1e-15)
+
+
+@given(rotvecs)
+def test_to_rotvec_of_from_rotvec_is_r(r):
+    np.testing.assert_allclose(qt.to_rotvec(qt.from_rotvec(r)), r, atol=2e-15)
+
+
+@given(quats)
+def test_from_rotvec_of_to_rotvec_is_q_up_to_sign(q):
+    r = qt.to_rotvec(q)
+    assert np.linalg.norm(r) <= math.pi * (1 + 2**-52)
+    assert_same_rotation(qt.from_rotvec(r), q / np.linalg.norm(q), atol=2e-15)
+    np.testing.assert_array_equal(qt.to_rotvec(-q), r)
+
+
+@pytest.mark.parametrize("angle", [1e-300, 1e-15, 1e-8, 1.0, math.pi - 1e-12, math.pi])
+def test_rotvec_agrees_with_axis_angle(angle):
+    axis = np.array([0.36, -0.48, 0.8])
+    q = qt.from_axis_angle(axis, angle)
+    np.testing.assert_allclose(qt.from_rotvec(axis * angle), q, rtol=0, atol=2.3e-16)
+    np.testing.assert_allclose(qt.to_rotvec(q), axis * angle, rtol=4e-16, atol=0)
+
+
+def test_long_rotation_vectors_give_the_canonical_quaternion():
+    q = qt.from_rotvec([0.0, 0.0, 1.5 * math.pi])  # three quarters one way = a quarter the other
+    np.testing.assert_allclose(q, [math.sqrt(0.5), 0, 0, -math.sqrt(0.5)], atol=4e-16)
+    np.testing.assert_allclose(qt.to_rotvec(q), [0, 0, -math.pi / 2], atol=1e-15)
+    np.testing.assert_allclose(qt.from_rotvec([2 * math.pi, 0, 0]), [1, 0, 0, 0], atol=4e-16)
+
+
+def test_identity_rotation_vector_is_zero():
+    np.testing.assert_array_equal(qt.to_rotvec([3.0, 0, 0, 0]), [0, 0, 0])
+    np.testing.assert_array_equal(qt.to_rotvec([-3.0, 0, 0, 0]), [0, 0, 0])
+    assert not np.signbit(qt.to_rotvec([-3.0, 0, 0, 0])).any()
