@@ -38,12 +38,12 @@ def same_rotation(p, q, atol):
 @pytest.mark.parametrize("q", [(0.5, 1, -2, 0.25), (0, 0, 0, 1), (-2, 0.1, 0.2, 0.3), (1.5, 0, 0, 0), (0, 3, 4, 0)])
 def test_exp_and_log_match_sympy(q):
     exact = Quaternion(*[sp.Rational(str(c)) for c in q])
-    if any(q[1:]):  # sympy's exp and log divide 0 by 0 for a real quaternion (NaN)
+    if any(q[1:]):
         np.testing.assert_allclose(qt.exp(q), floats(exact.exp()), rtol=1e-15, atol=1e-15)
-    else:  # and its log too
+        np.testing.assert_allclose(qt.log(q), floats(exact.log()), rtol=1e-15, atol=1e-15)
+    else:  # sympy's exp and log divide 0 by 0 for a real quaternion (NaN): compare with math
         np.testing.assert_allclose(qt.exp(q), [math.exp(q[0]), 0, 0, 0], rtol=1e-15, atol=0)
         np.testing.assert_allclose(qt.log(q), [math.log(q[0]), 0, 0, 0], rtol=1e-15, atol=0)
-        np.testing.assert_allclose(qt.log(q), floats(exact.log()), rtol=1e-15, atol=1e-15)
 
 
 @given(quats)
