@@ -1,0 +1,168 @@
+"""Bad input is refused case by case, inputs are never modified, and odd but valid input works."""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+import rotors
+from rotors import quaternion as qt
+
+Q = [0.9, 0.1, -0.3, 0.3]
+R = np.eye(3)
+
+BAD = [
+    # zero quaternion
+    (lambda: qt.to_rotvec([0, 0, 0, 0]), "q has a zero quaternion"),
+    (lambda: qt.log(np.zeros((3, 4))), "q has a zero quaternion"),
+    (lambda: qt.to_euler([0.0, 0, 0, 0], "xyz"), "q has a zero quaternion"),
+    (lambda: qt.slerp([0, 0, 0, 0], Q, 0.5), "q0 has a zero quaternion"),
+    (lambda: qt.slerp(Q, [[1, 0, 0, 0], [0, 0, 0, 0]], 0.5), "q1 has a zero quaternion"),
+    (lambda: qt.angle_between([0, 0, 0, 0], Q), "p has a zero quaternion"),
+    (lambda: qt.angle_between(Q, [0, 0, 0, 0]), "q has a zero quaternion"),
+    # NaN and inf anywhere
+    (lambda: qt.from_rotvec([0, np.nan, 0]), "r contains NaN"),
+    (lambda: qt.to_rotvec([1, 0, np.inf, 0]), "q contains NaN"),
+    (lambda: qt.from_matrix(np.where(np.eye(3) > 0, np.nan, 0.0)), "R contains NaN"),
+    (lambda: qt.from_euler("xyz", [0, np.inf, 0]), "angles contains NaN"),
+    (lambda: qt.to_euler([np.nan, 0, 0, 1], "xyz"), "q contains NaN"),
+    (lambda: qt.exp([0, 0, -np.inf, 0]), "q contains NaN"),
+    (lambda: qt.log([1, 0, np.nan, 0]), "q contains NaN"),
+    (lambda: qt.slerp(Q, Q, np.nan), "t contains NaN"),
+    (lambda: qt.slerp(Q, [np.inf, 0, 0, 0], 0.5), "q1 contains NaN"),
+    (lambda: qt.angle_between([np.nan, 0, 0, 1], Q), "p contains NaN"),
+    # wrong trailing shape
+    (lambda: qt.from_rotvec([1.0, 2.0]), r"r must have shape \(\.\.\., 3\)"),
+    (lambda: qt.from_rotvec(1.0), r"r must have shape \(\.\.\., 3\)"),
+    (lambda: qt.to_rotvec([1.0, 0, 0]), r"q must have shape \(\.\.\., 4\)"),
+    (lambda: qt.from_matrix(np.eye(4)), r"R must have shape \(\.\.\., 3, 3\)"),
+    (lambda: qt.from_matrix(np.ones(9)), r"R must have shape \(\.\.\., 3, 3\)"),
+    (lambda: qt.from_matrix(np.ones((3, 4))), r"R must have shape \(\.\.\., 3, 3\)"),
+    (lambda: qt.to_euler([1.0, 0, 0], "xyz"), r"q must have shape \(\.\.\., 4\)"),
+    (lambda: qt.exp([1.0, 0, 0, 0, 0]), r"q must have shape \(\.\.\., 4\)"),
+    (lambda: qt.log(np.ones((4, 3))), r"q must have shape \(\.\.\., 4\)"),
+    (lambda: qt.slerp([1.0, 0, 0], Q, 0.5), r"q0 must have shape \(\.\.\., 4\)"),
+    (lambda: qt.angle_between(Q, [1.0]), r"q must have shape \(\.\.\., 4\)"),
+    # angles of the wrong shape
+    (lambda: qt.from_euler("xyz", [0.1, 0.2]), r"angles must have shape \(\.\.\., 3\)"),
+    (lambda: qt.from_euler("xyz", 0.5), r"angles must have shape \(\.\.\., 3\)"),
+    (lambda: qt.from_euler("xyz", np.zeros((3, 2))), r"angles must have shape \(\.\.\., 3\)"),
+    # shapes that do not broadcast, t included
+    (lambda: qt.slerp(np.ones((2, 4)), np.ones((3, 4)), 0.5), "leading shapes of q0 and q1 do not broadcast"),
+    (lambda: qt.slerp(np.ones((3, 4)), np.ones((3, 4)), np.zeros(2)), "leading shapes of q0, q1 and t do not broadcast"),
+    (lambda: qt.slerp(np.ones((2, 4)), Q, np.zeros((3, 1, 5))), "q0, q1 and t do not broadcast"),
+    (lambda: qt.angle_between(np.ones((2, 4)), np.ones((5, 4))), "leading shapes of p and q do not broadcast"),
+    # matrices that are no rotation
+    (lambda: qt.from_matrix(np.diag([1.0, 1.0, -1.0])), r"det\(R\) <= 0"),
+    (lambda: qt.from_matrix(-np.eye(3)), r"det\(R\) <= 0"),
+    (lambda: qt.from_matrix([[0, 1, 0], [1, 0, 0], [0, 0, 1]]), r"det\(R\) <= 0"),
+    (lambda: qt.from_matrix(np.zeros((3, 3))), "differs from the identity"),
+    (lambda: qt.from_matrix(2 * np.eye(3)), "differs from the identity"),
+    (lambda: qt.from_matrix(np.eye(3) + 1e-4), "differs from the identity"),
+    (lambda: qt.from_matrix(np.stack([np.eye(3), 1.001 * np.eye(3)])), "differs from the identity"),
+    # overflow of a finite input
+    (lambda: qt.exp([710.0, 0, 0, 0]), "exp\\(q\\) overflows"),
+    # booleans, strings, complex and object arrays
+    (lambda: qt.from_rotvec([True, False, True]), "r must be real numbers"),
+    (lambda: qt.to_rotvec(np.ones(4, dtype=bool)), "q must be real numbers"),
+    (lambda: qt.from_matrix(np.eye(3, dtype=bool)), "R must be real numbers"),
+    (lambda: qt.from_euler("xyz", [True, True, False]), "angles must be real numbers"),
+    (lambda: qt.slerp(Q, Q, True), "t must be real numbers"),
+    (lambda: qt.mul([True, False, False, False], Q), "p must be real numbers"),
+    (lambda: qt.from_rotvec(["1", "2", "3"]), "r must be real numbers"),
+    (lambda: qt.from_matrix([["1", "0", "0"]] * 3), "R must be real numbers"),
+    (lambda: qt.slerp(Q, Q, "0.5"), "t must be real numbers"),
+    (lambda: qt.log("1 0 0 0"), "q must be real numbers"),
+    (lambda: qt.exp(np.array([1, 0, 0, 1j])), "q must be real numbers"),
+    (lambda: qt.from_matrix(np.eye(3) * (1 + 0j)), "R must be real numbers"),
+    (lambda: qt.from_euler("xyz", [0.1j, 0, 0]), "angles must be real numbers"),
+    (lambda: qt.angle_between(np.array([1, 0, 0, 0], dtype=object), Q), "p must be real numbers"),
+    (lambda: qt.to_euler(np.array([1, 0, 0, 0], dtype=object), "xyz"), "q must be real numbers"),
+    (lambda: qt.from_rotvec(np.array([None, 1.0, 2.0])), "r must be real numbers"),
+]
+
+
+@pytest.mark.parametrize("call, message", BAD)
+def test_bad_input_raises_a_value_error_that_names_it(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()
+
+
+@pytest.mark.parametrize("seq", ["XXY", "xxy", "xYz", "XyZ", "XY", "xy", "xyzx", "", "abc", "xyw", "XYY", "zzz",
+                                 "x y", " xyz", 1, None, ["x", "y", "z"], b"xyz"])
+def test_malformed_euler_sequences_are_refused(seq):
+    with pytest.raises(ValueError, match=r"seq must be three letters from 'xyz' .* got"):
+        qt.from_euler(seq, [0.1, 0.2, 0.3])
+    with pytest.raises(ValueError, match=r"seq must be three letters"):
+        qt.to_euler(Q, seq)
+
+
+@pytest.mark.parametrize("seq", ["XYX", "xyx", "ZYZ", "xyz", "ZYX", "yzx", "YZY"])
+def test_well_formed_sequences_are_accepted(seq):
+    assert qt.from_euler(seq, [0.1, 0.2, 0.3]).shape == (4,)
+
+
+def every_call():
+    """One call of every new function on read-only inputs (a batch of 9000 crosses block sizes)."""
+    rng = np.random.default_rng(3)
+    q, p, r = rng.normal(size=(9000, 4)), rng.normal(size=(9000, 4)), rng.normal(size=(9000, 3))
+    angles, t = rng.uniform(-1, 1, size=(9000, 3)), rng.uniform(0, 1, size=9000)
+    mats = qt.to_matrix(q)
+    for a in (q, p, r, angles, t, mats):
+        a.setflags(write=False)
+    calls = [
+        lambda: qt.from_rotvec(r), lambda: qt.to_rotvec(q), lambda: qt.from_matrix(mats),
+        lambda: qt.from_euler("zyx", angles), lambda: qt.to_euler(q, "ZXZ"), lambda: qt.exp(q),
+        lambda: qt.log(q), lambda: qt.slerp(p, q, t), lambda: qt.slerp(p[0], q[0], t),
+        lambda: qt.angle_between(p, q), lambda: qt.canonical(q), lambda: qt.normalize(q),
+    ]
+    return calls, (q, p, r, angles, t, mats)
+
+
+def test_inputs_are_never_modified_even_read_only_ones():
+    calls, inputs = every_call()
+    copies = [a.copy() for a in inputs]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rotors.GimbalLockWarning)
+        for call in calls:
+            out = call()
+            for arr in out if isinstance(out, tuple) else (out,):
+                assert arr.flags.writeable  # results are new arrays, never views of the inputs
+    for before, after in zip(copies, inputs):
+        np.testing.assert_array_equal(before, after)
+
+
+def test_integer_and_list_input_work():
+    np.testing.assert_array_equal(qt.from_rotvec([0, 0, 0]), [1, 0, 0, 0])
+    np.testing.assert_array_equal(qt.from_matrix([[1, 0, 0], [0, 1, 0], [0, 0, 1]]), [1, 0, 0, 0])
+    np.testing.assert_allclose(qt.to_rotvec([0, 0, 0, 1]), [0, 0, math.pi])
+    np.testing.assert_array_equal(qt.to_euler([1, 2, 3, 4], "xyz"), qt.to_euler([1.0, 2.0, 3.0, 4.0], "xyz"))
+    np.testing.assert_array_equal(qt.from_euler("XYZ", [0, 0, 0]), [1, 0, 0, 0])
+    np.testing.assert_array_equal(qt.exp([0, 0, 0, 0]), [1, 0, 0, 0])
+    np.testing.assert_array_equal(qt.log(np.array([1, 0, 0, 0], dtype=np.int8)), [0, 0, 0, 0])
+    np.testing.assert_array_equal(qt.slerp([1, 0, 0, 0], [0, 1, 0, 0], 0), [1, 0, 0, 0])
+    assert qt.angle_between([1, 0, 0, 0], [0, 0, 0, 1]) == math.pi
+    assert qt.from_rotvec(np.arange(6).reshape(2, 3)).shape == (2, 4)
+
+
+def test_float32_input_is_computed_and_returned_in_float64():
+    """Documented in the module: float32 data gets the float64 accuracy bounds, not float32's."""
+    q32 = np.array([0.9, 0.1, -0.3, 0.3], dtype=np.float32)
+    for out in (qt.to_rotvec(q32), qt.log(q32), qt.exp(q32), qt.to_euler(q32, "xyz"),
+                qt.from_rotvec(q32[1:]), qt.from_matrix(qt.to_matrix(q32).astype(np.float32)),
+                qt.slerp(q32, q32, np.float32(0.5)), qt.from_euler("xyz", q32[1:])):
+        assert out.dtype == np.float64
+    np.testing.assert_array_equal(qt.to_rotvec(q32), qt.to_rotvec(q32.astype(np.float64)))
+
+
+def test_empty_batches():
+    assert qt.from_rotvec(np.zeros((0, 3))).shape == (0, 4)
+    assert qt.to_rotvec(np.zeros((0, 4))).shape == (0, 3)
+    assert qt.from_matrix(np.zeros((0, 3, 3))).shape == (0, 4)
+    assert qt.to_euler(np.zeros((0, 4)), "xyz").shape == (0, 3)
+    assert qt.from_euler("xyz", np.zeros((0, 3))).shape == (0, 4)
+    assert qt.slerp(np.zeros((0, 4)), np.zeros((0, 4)), 0.5).shape == (0, 4)
+    assert qt.angle_between(np.zeros((0, 4)), Q).shape == (0,)
