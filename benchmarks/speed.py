@@ -1,15 +1,29 @@
 """Speed of rotors against scipy and numpy-quaternion, as ratios measured in one run.
 
-Run with ``make bench`` (or ``.venv/bin/python benchmarks/speed.py``). Each case times the
-rotors call and its reference on the same inputs, best of several repeats, and prints
-``rotors / reference``; below 1 means rotors is faster. The design's targets are printed
-beside each ratio. Nothing here asserts: speed is reported, not tested.
+Run with ``make bench`` (or ``.venv/bin/python benchmarks/speed.py``; ``-n 1000`` for a quick
+run at one size, ``--only rotate`` for the cases whose name contains a word). For every public
+function of :mod:`rotors.quaternion` and every batch size it times three calls on the same
+inputs, alternately, and keeps the best of several repeats of each:
+
+- ``rotors``: the function, validation included (it is part of the cost a caller pays);
+- ``reference``: the natural call of scipy's ``Rotation`` (``scalar_first=True``) or of
+  numpy-quaternion, including the conversions a caller holding float arrays would make;
+- ``floor``: the memory passes the operation cannot avoid in numpy: one read of every input,
+  one write of a fresh output, and one read of that output (a validation pass), each a single
+  numpy call (``np.add.reduce`` and ``ndarray.fill``).
+
+It prints ``rotors / reference`` (below 1: rotors is faster) with the design's target, and
+``rotors / floor`` (how far the function is from the cost of just touching its data). Functions
+not in the package yet are skipped with a note. Nothing here asserts: speed is reported, not
+tested, because the machine may be shared and the absolute times drift.
 """
 
 from __future__ import annotations
 
 import argparse
 import timeit
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 
 import numpy as np
 import quaternion as npq
@@ -17,60 +31,196 @@ from scipy.spatial.transform import Rotation
 
 from rotors import quaternion as qt
 
+SIZES = (1, 1_000, 1_000_000)
 
-def best_times(ours, theirs, repeat: int) -> tuple[float, float]:
-    """Best per-call times of ``ours`` and ``theirs`` in seconds, timed alternately.
 
-    Alternating the two in every repeat exposes both to the same machine load, so the ratio
-    stays meaningful on a busy machine even when the absolute times drift.
+@dataclass
+class Case:
+    """One timed comparison: a rotors call, its reference, and the arrays that bound its floor."""
+
+    name: str
+    function: str  # the rotors.quaternion attribute it needs (skipped while missing)
+    ours: Callable[[], object]
+    theirs: Callable[[], object]
+    reference: str
+    inputs: tuple[np.ndarray, ...]
+    target: float | None = None  # the design's target ratio at this size, if it sets one
+
+
+def best_times(calls: list[Callable[[], object]], repeat: int) -> list[float]:
+    """Best per-call time in seconds of each of ``calls``, timed alternately.
+
+    Every repeat times each call in turn, so all of them meet the same machine load and the
+    ratios stay meaningful on a busy machine even when the absolute times drift.
     """
-    timers = [timeit.Timer(ours), timeit.Timer(theirs)]
+    timers = [timeit.Timer(call) for call in calls]
     numbers = [max(1, t.autorange()[0] // 5) for t in timers]
-    best = [float("inf"), float("inf")]
+    best = [float("inf")] * len(timers)
     for _ in range(repeat):
         for i, (timer, number) in enumerate(zip(timers, numbers)):
             best[i] = min(best[i], timer.timeit(number) / number)
-    return best[0], best[1]
+    return best
 
 
-def cases(n: int, rng: np.random.Generator):
-    """Yield (name, rotors call, reference call, target ratio, name of the reference)."""
+def floor_call(inputs: tuple[np.ndarray, ...], result: object) -> Callable[[], None]:
+    """Return a call that reads every input once, writes a fresh output and reads it once."""
+    outputs = result if isinstance(result, tuple) else (result,)
+    shapes = [np.shape(o) for o in outputs]
+    arrays = [np.ascontiguousarray(x) for x in inputs]
+
+    def floor() -> None:
+        for x in arrays:
+            np.add.reduce(x, axis=None)
+        for shape in shapes:
+            out = np.empty(shape)
+            out.fill(0.0)
+            np.add.reduce(out, axis=None)
+
+    return floor
+
+
+def unit(rng: np.random.Generator, n: int) -> np.ndarray:
     q = rng.normal(size=(n, 4))
-    p = rng.normal(size=(n, 4))
-    v = rng.normal(size=(n, 3))
-    q1, v1 = q[0], v[0]
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+def squeeze(x: np.ndarray, n: int) -> np.ndarray:
+    """The single element itself (no batch axis) when n is 1: the single-call case."""
+    return x[0] if n == 1 else x
+
+
+def cases(n: int, rng: np.random.Generator) -> Iterator[Case]:
+    """Yield the comparisons at batch size ``n``."""
+    big = n == 1_000_000
+    single = n == 1
+    q = squeeze(rng.normal(size=(n, 4)), n)
+    p = squeeze(rng.normal(size=(n, 4)), n)
+    v = squeeze(rng.normal(size=(n, 3)), n)
+    u, w = squeeze(unit(rng, n), n), squeeze(unit(rng, n), n)
+    R = Rotation.from_quat(u, scalar_first=True).as_matrix()
+    r = Rotation.from_quat(u, scalar_first=True).as_rotvec()
+    axis = squeeze(rng.normal(size=(n, 3)), n)
+    angle = squeeze(rng.uniform(-np.pi, np.pi, size=n), n)
+    euler = squeeze(rng.uniform(-1.5, 1.5, size=(n, 3)), n)
+    t = squeeze(rng.uniform(0, 1, size=n), n)
+    small = squeeze(rng.normal(size=(n, 4)) / 4.0, n)  # exp of a modest quaternion stays finite
+
+    if single:
+        yield Case("rotate, single", "rotate", lambda: qt.rotate(q, v),
+                   lambda: Rotation.from_quat(q, scalar_first=True).apply(v), "scipy", (q, v), 1.0)
+    else:
+        yield Case("rotate, paired", "rotate", lambda: qt.rotate(q, v),
+                   lambda: Rotation.from_quat(q, scalar_first=True).apply(v), "scipy", (q, v), 0.5)
+        q1 = q[0]
+        yield Case("rotate, one q, n v", "rotate", lambda: qt.rotate(q1, v),
+                   lambda: Rotation.from_quat(q1, scalar_first=True).apply(v), "scipy", (q1, v),
+                   1.0 if big else None)
     pq, qq = npq.as_quat_array(p), npq.as_quat_array(q)
-    yield ("rotate, paired", lambda: qt.rotate(q, v),
-           lambda: Rotation.from_quat(q, scalar_first=True).apply(v), 0.5, "scipy")
-    yield ("rotate, one q to all v", lambda: qt.rotate(q1, v),
-           lambda: Rotation.from_quat(q1, scalar_first=True).apply(v), 1.0, "scipy")
-    yield ("rotate, single", lambda: qt.rotate(q1, v1),
-           lambda: Rotation.from_quat(q1, scalar_first=True).apply(v1), 1.0, "scipy")
-    yield ("mul, paired", lambda: qt.mul(p, q),
-           lambda: npq.as_float_array(npq.as_quat_array(p) * npq.as_quat_array(q)), 3.0,
-           "numpy-quaternion (with float-array conversion)")
-    yield ("mul, paired", lambda: qt.mul(p, q), lambda: pq * qq, 3.0,
-           "numpy-quaternion (quaternion dtype, no conversion)")
-    yield ("to_matrix", lambda: qt.to_matrix(q),
-           lambda: Rotation.from_quat(q, scalar_first=True).as_matrix(), 1.0, "scipy")
+    yield Case("mul", "mul", lambda: qt.mul(p, q),
+               lambda: npq.as_float_array(npq.as_quat_array(p) * npq.as_quat_array(q)),
+               "npq, float arrays", (p, q), 3.0 if big else None)
+    yield Case("mul", "mul", lambda: qt.mul(p, q), lambda: pq * qq, "npq, quaternion dtype",
+               (p, q), 3.0 if big else None)
+    yield Case("to_matrix", "to_matrix", lambda: qt.to_matrix(q),
+               lambda: Rotation.from_quat(q, scalar_first=True).as_matrix(), "scipy", (q,),
+               1.0 if big else None)
+    yield Case("from_matrix", "from_matrix", lambda: qt.from_matrix(R),
+               lambda: Rotation.from_matrix(R).as_quat(scalar_first=True), "scipy", (R,),
+               1.0 if big else None)
+    yield Case("from_axis_angle", "from_axis_angle", lambda: qt.from_axis_angle(axis, angle),
+               lambda: Rotation.from_rotvec(
+                   axis / np.linalg.norm(axis, axis=-1, keepdims=True) * np.asarray(angle)[..., None]
+               ).as_quat(scalar_first=True),
+               "scipy rotvec", (axis, angle))
+    yield Case("to_axis_angle", "to_axis_angle", lambda: qt.to_axis_angle(q),
+               lambda: _scipy_axis_angle(q), "scipy rotvec", (q,))
+    yield Case("from_rotvec", "from_rotvec", lambda: qt.from_rotvec(r),
+               lambda: Rotation.from_rotvec(r).as_quat(scalar_first=True), "scipy", (r,))
+    yield Case("to_rotvec", "to_rotvec", lambda: qt.to_rotvec(q),
+               lambda: Rotation.from_quat(q, scalar_first=True).as_rotvec(), "scipy", (q,))
+    for seq in ("xyz", "ZYX", "ZXZ"):
+        yield Case(f"from_euler {seq}", "from_euler", lambda seq=seq: qt.from_euler(seq, euler),
+                   lambda seq=seq: Rotation.from_euler(seq, euler).as_quat(scalar_first=True),
+                   "scipy", (euler,))
+        yield Case(f"to_euler {seq}", "to_euler", lambda seq=seq: qt.to_euler(u, seq),
+                   lambda seq=seq: Rotation.from_quat(u, scalar_first=True).as_euler(seq),
+                   "scipy", (u,))
+    yield Case("slerp", "slerp", lambda: qt.slerp(u, w, t),
+               lambda: _npq_slerp(u, w, t), "npq q0 (q0* q1)^t", (u, w, t))
+    yield Case("exp", "exp", lambda: qt.exp(small),
+               lambda: npq.as_float_array(np.exp(npq.as_quat_array(small))), "npq np.exp",
+               (small,))
+    yield Case("log", "log", lambda: qt.log(q),
+               lambda: npq.as_float_array(np.log(npq.as_quat_array(q))), "npq np.log", (q,))
+    yield Case("angle_between", "angle_between", lambda: qt.angle_between(u, w),
+               lambda: (Rotation.from_quat(u, scalar_first=True).inv()
+                        * Rotation.from_quat(w, scalar_first=True)).magnitude(),
+               "scipy inv * magnitude", (u, w))
+
+
+def _npq_slerp(q0: np.ndarray, q1: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Slerp by numpy-quaternion's power, element-wise in t (it takes no short path)."""
+    a = npq.as_quat_array(q0)
+    return npq.as_float_array(a * (a.conjugate() * npq.as_quat_array(q1)) ** t)
+
+
+def _scipy_axis_angle(q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    rotvec = Rotation.from_quat(q, scalar_first=True).as_rotvec()
+    angle = np.linalg.norm(rotvec, axis=-1)
+    return rotvec / angle[..., None], angle
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("-n", type=int, default=1_000_000, help="batch size (default 10^6)")
+    parser.add_argument("-n", "--sizes", type=int, nargs="+", default=list(SIZES),
+                        help="batch sizes (default: 1 1000 1000000)")
     parser.add_argument("--repeat", type=int, default=7, help="repeats, best taken (default 7)")
+    parser.add_argument("--only", default="", help="run only the cases whose name contains this")
     args = parser.parse_args()
     rng = np.random.default_rng(2018)
-    print(f"batch n = {args.n:,}; best of {args.repeat}; ratio = rotors time / reference time")
-    print(f"{'case':24} {'rotors':>11} {'reference':>11} {'ratio':>6} {'target':>7}  reference")
-    worst = []
-    for name, ours, theirs, target, ref in cases(args.n, rng):
-        t_ours, t_ref = best_times(ours, theirs, args.repeat)
-        ratio = t_ours / t_ref
-        flag = "ok" if ratio <= target else "MISSED"
-        worst.append(flag)
-        print(f"{name:24} {t_ours * 1e3:9.3f}ms {t_ref * 1e3:9.3f}ms {ratio:6.2f} {'≤' + str(target):>7}  {ref} [{flag}]")
-    print(f"{worst.count('ok')} of {len(worst)} targets met")
+    print(f"best of {args.repeat}, rotors, reference and floor timed alternately; "
+          "ratio = rotors time / reference time, floor ratio = rotors time / floor time")
+    header = (f"{'case':22} {'n':>9} {'rotors':>10} {'reference':>10} {'ratio':>6} {'target':>6}"
+              f" {'floor':>10} {'/floor':>6}  reference")
+    met, missed, skipped = 0, [], set()
+    for n in args.sizes:
+        print()
+        print(header)
+        for case in cases(n, rng):
+            if args.only not in case.name:
+                continue
+            if not hasattr(qt, case.function):
+                if case.function not in skipped:
+                    print(f"{case.name:22} {n:>9,}  skipped: rotors.quaternion.{case.function} "
+                          "does not exist yet")
+                skipped.add(case.function)
+                continue
+            result = case.ours()
+            floor = floor_call(case.inputs, result)
+            t_ours, t_ref, t_floor = best_times([case.ours, case.theirs, floor], args.repeat)
+            ratio = t_ours / t_ref
+            verdict = ""
+            if case.target is not None:
+                if ratio <= case.target:
+                    met += 1
+                    verdict = " [ok]"
+                else:
+                    missed.append(f"{case.name} n={n:,}")
+                    verdict = " [MISSED]"
+            target = "" if case.target is None else f"≤{case.target:g}"
+            print(f"{case.name:22} {n:>9,} {_ms(t_ours)} {_ms(t_ref)} {ratio:6.2f} {target:>6}"
+                  f" {_ms(t_floor)} {t_ours / t_floor:6.1f}  {case.reference}{verdict}")
+    print()
+    print(f"{met} of {met + len(missed)} targets met" + (f"; missed: {', '.join(missed)}" if missed else ""))
+    if skipped:
+        print(f"skipped (not in rotors.quaternion yet): {', '.join(sorted(skipped))}")
+
+
+def _ms(seconds: float) -> str:
+    """Seconds as a right-aligned time in ms or µs, 10 characters wide."""
+    if seconds < 1e-3:
+        return f"{seconds * 1e6:8.1f}µs"
+    return f"{seconds * 1e3:8.2f}ms"
 
 
 if __name__ == "__main__":
