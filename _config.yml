@@ -52,7 +52,23 @@ sphinx:
     - sphinx_exercise
     - sphinx_togglebutton
     - sphinx-mathjax-offline
+    - sphinx.ext.autodoc
+    - sphinx.ext.napoleon
   config:
+    # The API appendix (chapters/api.md): numpydoc sections by napoleon; no type hints in the
+    # signatures and plain-text types in the fields, since ArrayLike and friends have no target
+    # without intersphinx (the book loads nothing from the internet).
+    autodoc_typehints: none
+    autodoc_member_order: bysource
+    napoleon_google_docstring: false
+    napoleon_numpy_docstring: true
+    napoleon_use_param: false
+    napoleon_use_rtype: false
+    napoleon_use_ivar: true
+    # Docstrings name numpy and matplotlib objects (numpy.unwrap, matplotlib.figure.Figure);
+    # without intersphinx they have no target, and are shown as plain names.
+    nitpick_ignore_regex:
+      - ["py:.*", "(numpy|matplotlib|scipy|sympy)(\\..*)?"]
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     nb_merge_streams: true

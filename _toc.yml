@@ -5,3 +5,6 @@ parts:
     numbered: true
     chapters:
       - file: chapters/01_plane
+  - caption: "Appendices"
+    chapters:
+      - file: chapters/api

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import os
+import re
 
 import pytest
 import yaml
@@ -42,7 +43,7 @@ def toc_files() -> list[str]:
 
 
 def chapter_sources() -> list[Path]:
-    return [ROOT / f"{name}.md" for name in toc_files() if name.startswith("chapters/")]
+    return [ROOT / f"{name}.md" for name in toc_files() if re.match(r"chapters/\d\d_", name)]
 
 
 @pytest.fixture(scope="session")

@@ -12,7 +12,7 @@ in the order of the string and :math:`q_a(\theta)` the quaternion of a turn abou
 Six sequences are proper Euler angles (first and last axis equal, ``"zxz"``) and six are
 Tait-Bryan angles (three different axes, ``"xyz"``, roll-pitch-yaw).
 
-Reading angles back (:func:`to_euler`) follows Bernardes and Viollet (2022, "Quaternion to
+Reading angles back (:func:`~rotors.quaternion.to_euler`) follows Bernardes and Viollet (2022, "Quaternion to
 Euler angles conversion: a direct, general and computationally efficient method", PLoS ONE
 17(11): e0276302). For the proper extrinsic sequence ``i, j, i`` with :math:`k` the third
 axis and :math:`\epsilon = \pm 1` the sign of the permutation :math:`(i, j, k)`, multiplying

@@ -1,9 +1,9 @@
 r"""Exponential, logarithm and interpolation of quaternions (chapter 8), re-exported by :mod:`rotors.quaternion`.
 
 The unit quaternion of a turn by :math:`\theta` about :math:`\mathbf{k}` is the exponential
-:math:`e^{[0, \mathbf{k}\theta/2]} = [\cos\tfrac{\theta}{2}, \mathbf{k}\sin\tfrac{\theta}{2}]`, just
-as :math:`e^{i\theta}` is the rotor of the plane, and :func:`log` undoes it. Spherical linear
-interpolation walks from :math:`q_0` to :math:`q_1` along the great circle of the unit sphere in
+:math:`e^{[0, \mathbf{k}\theta/2]} = [\cos\tfrac{\theta}{2}, \mathbf{k}\sin\tfrac{\theta}{2}]`,
+just as :math:`e^{i\theta}` is the rotor of the plane, and :func:`~rotors.quaternion.log`
+undoes it. Spherical linear interpolation walks from :math:`q_0` to :math:`q_1` along the great circle of the unit sphere in
 four dimensions, :math:`q(t) = q_0\,(q_0^{*}q_1)^{t}`: a turn about one fixed axis at constant
 angular speed.
 
@@ -86,7 +86,7 @@ def exp(q: ArrayLike) -> FloatArray:
 
 
 def log(q: ArrayLike) -> FloatArray:
-    r"""Return the natural logarithm of nonzero quaternion(s) ``q`` (any length), the inverse of :func:`exp`.
+    r"""Return the natural logarithm of nonzero quaternion(s) ``q`` (any length), the inverse of :func:`~rotors.quaternion.exp`.
 
     For :math:`q = [s, \mathbf{u}]`,
 
