@@ -29,6 +29,7 @@ from ._checks import FloatArray
 BLOCK_ROWS = 8192
 
 Formula = Callable[..., FloatArray]
+Twin = Callable[..., tuple[float, ...]]
 
 
 def broadcast_rows(arrays: tuple[FloatArray, ...], names: str) -> tuple[tuple[int, ...], list[FloatArray]]:
@@ -53,7 +54,8 @@ def broadcast_rows(arrays: tuple[FloatArray, ...], names: str) -> tuple[tuple[in
 STACKS = {4: np.array([0, 1, 2, 3, 1, 2]), 3: np.array([0, 1, 2, 0, 1])}
 
 
-def apply(formula: Formula, width: int, rows: list[FloatArray]) -> tuple[FloatArray, bool]:
+def apply(formula: Formula, width: int, rows: list[FloatArray],
+          one: Twin | None = None) -> tuple[FloatArray, bool]:
     """Return the (n, width) float array of ``formula`` applied to blocks of ``rows``, and its check.
 
     For each (n, w) array of ``rows`` the formula receives the block's transposed stack, of
@@ -64,8 +66,20 @@ def apply(formula: Formula, width: int, rows: list[FloatArray]) -> tuple[FloatAr
     finite, which it is whenever every entry is finite and the entries are not near the float
     limit (the sum is computed while the block is still in cache, so the check costs no pass
     over memory). When it is False, the caller looks at the entries themselves.
+
+    ``one``, the formula's twin on Python floats (the components of one row of each input, in
+    order, returning the ``width`` output components), computes a batch of one: numpy calls on
+    one-element arrays would cost a microsecond each. The twin must make the same operations in
+    the same order as ``formula``, so that a single element and the same element in a batch
+    give the same bits; a division by zero there gives NaN, as it would in numpy.
     """
     n = rows[0].shape[0]
+    if n == 1 and one is not None:
+        try:
+            result = one(*(x for r in rows for x in r[0].tolist()))
+        except ZeroDivisionError:
+            result = (math.nan,) * width
+        return np.array([result]), all(map(math.isfinite, result))
     out = np.empty((n, width))
     finite = True
     with np.errstate(all="ignore"):

@@ -39,6 +39,16 @@ def _product(p: FloatArray, q: FloatArray) -> FloatArray:
     return out
 
 
+def _product_one(s1: float, x1: float, y1: float, z1: float,
+                 s2: float, x2: float, y2: float, z2: float) -> tuple[float, ...]:
+    # _product for one pair of Python floats: the same operations in the same order, so the
+    # same bits (tested), at a tenth of the cost of numpy calls on one-element arrays.
+    return (s1 * s2 - ((x1 * x2 + y1 * y2) + z1 * z2),
+            (s1 * x2 + s2 * x1) + (y1 * z2 - z1 * y2),
+            (s1 * y2 + s2 * y1) + (z1 * x2 - x1 * z2),
+            (s1 * z2 + s2 * z1) + (x1 * y2 - y1 * x2))
+
+
 def mul(p: ArrayLike, q: ArrayLike) -> FloatArray:
     r"""Return the Hamilton product :math:`pq`.
 
@@ -76,7 +86,7 @@ def mul(p: ArrayLike, q: ArrayLike) -> FloatArray:
     left = _checks.quaternion(p, "p", check_finite=False)
     right = _checks.quaternion(q, "q", check_finite=False)
     shape, rows = _blocks.broadcast_rows((left, right), "p and q")
-    out, finite = _blocks.apply(_product, 4, rows)
+    out, finite = _blocks.apply(_product, 4, rows, _product_one)
     if not (finite or np.isfinite(out).all()):  # every entry of p and q enters every component
         _checks.require_finite(left, "p")
         _checks.require_finite(right, "q")
@@ -166,15 +176,24 @@ def pure(v: ArrayLike) -> FloatArray:
 _SAFE_NORM2 = (2.0**-16, 2.0**16)
 
 
-def _guarded(norm2: float) -> float:
-    """Return ``norm2`` inside the safe range, else 0 or NaN: the caller's division then gives inf or NaN."""
-    return norm2 * ((norm2 > _SAFE_NORM2[0]) * (norm2 < _SAFE_NORM2[1]))
+def _guarded(norm2: FloatArray | float) -> FloatArray | float:
+    """Return ``norm2`` inside the safe range, else 0 or NaN: the caller's division then gives inf or NaN.
+
+    An array whose entries all lie inside is returned as it is, after two reductions (cheaper
+    than the four element-wise operations that mark the entries outside).
+    """
+    low, high = _SAFE_NORM2
+    if not isinstance(norm2, float) and low < norm2.min() and norm2.max() < high:
+        return norm2
+    return norm2 * ((norm2 > low) * (norm2 < high))
 
 
-def _evaluate(formula: _blocks.Formula, width: int, q: FloatArray, v: FloatArray | None = None) -> FloatArray:
+def _evaluate(formula: _blocks.Formula, one: _blocks.Twin, width: int, q: FloatArray,
+              v: FloatArray | None = None) -> FloatArray:
     """Apply a rotation formula to rows of ``q`` (and ``v``), rescaling only the rows that need it.
 
-    ``formula`` must not depend on the scale of ``q`` and be linear in ``v``. Its division by
+    ``formula`` (with ``one``, its twin on Python floats for a batch of one: see
+    :func:`rotors._blocks.apply`) must not depend on the scale of ``q`` and be linear in ``v``. Its division by
     :func:`_guarded` :math:`|q|^2` makes a row's result non-finite wherever |q| is zero or far
     from 1, and a NaN or inf in the inputs does the same, so one check of the result replaces
     checks of the inputs. Only the rows that fail are looked at again: a non-finite input or a
@@ -182,18 +201,18 @@ def _evaluate(formula: _blocks.Formula, width: int, q: FloatArray, v: FloatArray
     of two (exact: the same rotation), and a result still beyond float64 is reported as such.
     """
     others = [] if v is None else [v]
-    out, finite = _blocks.apply(formula, width, [q, *others])
+    out, finite = _blocks.apply(formula, width, [q, *others], one)
     if finite or np.isfinite(out).all():  # the common case: checked block by block in cache
         return out
     with np.errstate(all="ignore"):  # row sums by BLAS: non-finite where a row is (or is huge)
         bad = ~np.isfinite(out @ np.ones(width))
     q_mantissa, _ = _checks.nonzero_quaternion(q[bad])  # names a NaN, an inf or a zero q
     if v is None:
-        again = _blocks.apply(formula, width, [q_mantissa])[0]
+        again = _blocks.apply(formula, width, [q_mantissa], one)[0]
     else:
         v_mantissa, v_exponent = _checks.row_scaled(_checks.require_finite(v[bad], "v"))
         with np.errstate(over="ignore"):  # an overflow is reported just below
-            again = np.ldexp(_blocks.apply(formula, width, [q_mantissa, v_mantissa])[0], v_exponent[:, None])
+            again = np.ldexp(_blocks.apply(formula, width, [q_mantissa, v_mantissa], one)[0], v_exponent[:, None])
     out[bad] = _checks.finite_result(again, "the result")
     return out
 
@@ -238,6 +257,18 @@ def _matrix_product(matrix: FloatArray, vectors: FloatArray) -> tuple[FloatArray
     return out, finite
 
 
+def _rotated_one(s: float, x: float, y: float, z: float, a: float, b: float, c: float) -> tuple[float, ...]:
+    # _rotated for one pair of Python floats: the same operations in the same order (tested).
+    ss = s * s
+    uu = (x * x + y * y) + z * z
+    norm2 = _guarded(ss + uu)
+    d = 2.0 * ((x * a + y * b) + z * c)
+    p, t = ss - uu, 2.0 * s
+    return ((p * a + d * x + t * (y * c - z * b)) / norm2,
+            (p * b + d * y + t * (z * a - x * c)) / norm2,
+            (p * c + d * z + t * (x * b - y * a)) / norm2)
+
+
 def rotate(q: ArrayLike, v: ArrayLike) -> FloatArray:
     r"""Rotate 3-vector(s) ``v`` by quaternion(s) ``q``: the vector part of :math:`q\,[0, \mathbf{v}]\,q^{-1}`.
 
@@ -275,13 +306,13 @@ def rotate(q: ArrayLike, v: ArrayLike) -> FloatArray:
     vec = _checks.vector(v, check_finite=False)
     if arr.size == 4 and vec.size > 3:
         shape = _checks.batch_shape(arr.shape[:-1], vec.shape[:-1], names="q and v")
-        matrix = _evaluate(_matrix, 9, arr.reshape(1, 4)).reshape(3, 3)
+        matrix = _evaluate(_matrix, _matrix_one, 9, arr.reshape(1, 4)).reshape(3, 3)
         out, finite = _matrix_product(matrix, vec.reshape(-1, 3))
         if finite or np.isfinite(out).all():
             return out.reshape(shape + (3,))
         arr = np.broadcast_to(arr, shape + (4,))  # NaN, inf or overflow: let the rows tell
     shape, rows = _blocks.broadcast_rows((arr, vec), "q and v")
-    return _evaluate(_rotated, 3, *rows).reshape(shape + (3,))
+    return _evaluate(_rotated, _rotated_one, 3, *rows).reshape(shape + (3,))
 
 
 #: Row-major order of the matrix entries in the stack that _matrix builds: the diagonal, then
@@ -304,6 +335,18 @@ def _matrix(q: FloatArray) -> FloatArray:
     np.subtract(mixed, scalar, out=entries[3:6])
     np.add(mixed, scalar, out=entries[6:9])
     return entries[_MATRIX_ORDER]
+
+
+def _matrix_one(s: float, x: float, y: float, z: float) -> tuple[float, ...]:
+    # _matrix for one quaternion of Python floats: the same operations in the same order (tested).
+    f = 2.0 / _guarded(s * s + ((x * x + y * y) + z * z))
+    fx, fy, fz = f * x, f * y, f * z
+    xx, yy, zz = fx * x, fy * y, fz * z
+    xy, yz, zx = fx * y, fy * z, fz * x
+    sz, sx, sy = fz * s, fx * s, fy * s
+    return (1.0 - (yy + zz), xy - sz, zx + sy,
+            xy + sz, 1.0 - (zz + xx), yz - sx,
+            zx - sy, yz + sx, 1.0 - (xx + yy))
 
 
 def to_matrix(q: ArrayLike) -> FloatArray:
@@ -340,7 +383,7 @@ def to_matrix(q: ArrayLike) -> FloatArray:
     """
     arr = _checks.quaternion(q, check_finite=False)  # checked through the result
     shape, rows = _blocks.broadcast_rows((arr,), "q")
-    return _evaluate(_matrix, 9, rows[0]).reshape(shape + (3, 3))
+    return _evaluate(_matrix, _matrix_one, 9, rows[0]).reshape(shape + (3, 3))
 
 
 def canonical(q: ArrayLike) -> FloatArray:
