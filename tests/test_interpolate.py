@@ -123,7 +123,8 @@ def test_slerp_turns_about_one_fixed_axis(q0, q1):
     u0 = q0 / np.linalg.norm(q0)
     assume(qt.angle_between(q0, q1) > 1e-3)
     steps = qt.slerp(q0, q1, np.linspace(0, 1, 7))
-    axes = np.array([qt.to_axis_angle(qt.mul(s, qt.conj(u0)))[0] for s in steps[1:]])
+    logs = qt.log(qt.mul(steps[1:], qt.conj(u0)))[:, 1:]  # no canonical sign: a half-turn keeps its axis
+    axes = logs / np.linalg.norm(logs, axis=-1, keepdims=True)
     np.testing.assert_allclose(axes, np.broadcast_to(axes[0], axes.shape), atol=1e-12)
 
 
