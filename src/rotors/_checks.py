@@ -120,3 +120,17 @@ def batch_shape(*shapes: tuple[int, ...], names: str) -> tuple[int, ...]:
     except ValueError as exc:
         pretty = ", ".join(str(s) for s in shapes)
         raise ValueError(f"the leading shapes of {names} do not broadcast: {pretty}") from exc
+
+
+def canonical_rows(q: FloatArray) -> FloatArray:
+    """Return a new array of the rows of finite (..., 4) ``q`` or their negatives, whichever
+    has its first nonzero component positive (no negative zeros): the sign rule of
+    :func:`rotors.quaternion.canonical`, in two passes where the scalar part decides."""
+    s = q[..., 0]
+    flip = np.asarray(s < 0.0)  # an array also for one quaternion, to be patched below
+    tie = s == 0.0  # half-turns (and zero rows): decided by x, then y, then z
+    if tie.any():
+        rest = q[tie][:, 1:]
+        first = np.take_along_axis(rest, np.argmax(rest != 0.0, axis=-1)[:, None], axis=-1)[:, 0]
+        flip[tie] = first < 0.0
+    return np.where(flip[..., None], -q, q) + 0.0  # + 0.0 turns -0.0 into +0.0

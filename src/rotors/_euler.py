@@ -43,7 +43,7 @@ import warnings
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _checks, quaternion
+from . import _checks
 from ._checks import FloatArray
 
 __all__ = ["from_euler", "to_euler", "GimbalLockWarning", "GIMBAL_LOCK_THRESHOLD"]
@@ -177,7 +177,7 @@ def from_euler(seq: str, angles: ArrayLike) -> FloatArray:
         q = _sparse_product(_sparse_product(first, second), third)
     else:
         q = _sparse_product(third, _sparse_product(second, first))
-    return quaternion.canonical(np.stack(q, axis=-1))
+    return _checks.canonical_rows(np.stack(q, axis=-1))
 
 
 def _wrap(angle: FloatArray) -> FloatArray:
@@ -255,7 +255,7 @@ def to_euler(q: ArrayLike, seq: str) -> FloatArray:
     array([-0.2       ,  1.57079633,  0.        ])
     """
     axes, intrinsic = _sequence(seq)
-    mantissa = quaternion.canonical(_checks.nonzero_quaternion(q)[0])  # q and -q: the same bits
+    mantissa = _checks.canonical_rows(_checks.nonzero_quaternion(q)[0])  # q and -q: the same bits
     ext = axes[::-1] if intrinsic else axes  # the extrinsic sequence of the same rotation
     i, j = ext[0], ext[1]
     k = 3 - i - j

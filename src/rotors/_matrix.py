@@ -23,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _checks, quaternion
+from . import _checks
 from ._checks import FloatArray
 
 __all__ = ["from_matrix", "ORTHONORMAL_TOLERANCE"]
@@ -114,17 +114,14 @@ def from_matrix(R: ArrayLike) -> FloatArray:
         raise ValueError(f"R must have shape (..., 3, 3), got shape {arr.shape}")
     _checks.require_finite(arr, "R")
     shape = arr.shape[:-2]
-    m = arr.reshape(shape + (9,))
-    r00, r01, r02, r10, r11, r12, r20, r21, r22 = np.moveaxis(m, -1, 0)
+    # Contiguous columns (one copy): every expression below is then a fast pass over memory.
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = arr.reshape(-1, 9).T.copy()
     # Orthonormal columns: the six distinct entries of R^T R - I.
-    deviation = np.maximum.reduce([
-        np.abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0),
-        np.abs(r01 * r01 + r11 * r11 + r21 * r21 - 1.0),
-        np.abs(r02 * r02 + r12 * r12 + r22 * r22 - 1.0),
-        np.abs(r00 * r01 + r10 * r11 + r20 * r21),
-        np.abs(r00 * r02 + r10 * r12 + r20 * r22),
-        np.abs(r01 * r02 + r11 * r12 + r21 * r22),
-    ])
+    deviation = np.abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0)
+    for entry in (r01 * r01 + r11 * r11 + r21 * r21 - 1.0, r02 * r02 + r12 * r12 + r22 * r22 - 1.0,
+                  r00 * r01 + r10 * r11 + r20 * r21, r00 * r02 + r10 * r12 + r20 * r22,
+                  r01 * r02 + r11 * r12 + r21 * r22):
+        np.maximum(deviation, np.abs(entry), out=deviation)
     worst = float(np.max(deviation, initial=0.0))
     if worst > ORTHONORMAL_TOLERANCE:
         raise ValueError(
@@ -138,7 +135,10 @@ def from_matrix(R: ArrayLike) -> FloatArray:
     a, b, c = r21 - r12, r02 - r20, r10 - r01
     d, e, f = r01 + r10, r02 + r20, r12 + r21
     d0, d1, d2, d3 = 1.0 + trace, 1.0 + 2.0 * r00 - trace, 1.0 + 2.0 * r11 - trace, 1.0 + 2.0 * r22 - trace
-    rows = np.stack([d0, a, b, c, a, d1, d, e, b, d, d2, f, c, e, f, d3], axis=-1).reshape(shape + (4, 4))
-    best = np.argmax(np.stack([d0, d1, d2, d3], axis=-1), axis=-1)
-    row = np.take_along_axis(rows, best[..., None, None], axis=-2)[..., 0, :]
-    return quaternion.canonical(row / np.sqrt(np.einsum("...i,...i->...", row, row))[..., None])
+    best = np.argmax(np.stack([d0, d1, d2, d3]), axis=0)  # Shepperd's row
+    row = np.empty((best.size, 4))
+    # Column j of the chosen row: entry (best, j) of the symmetric 4 q q^T.
+    for j, column in enumerate(((d0, a, b, c), (a, d1, d, e), (b, d, d2, f), (c, e, f, d3))):
+        row[:, j] = np.choose(best, column)
+    row /= np.sqrt(np.einsum("ij,ij->i", row, row))[:, None]
+    return _checks.canonical_rows(row.reshape(shape + (4,)))

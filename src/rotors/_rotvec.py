@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _checks, quaternion
+from . import _checks
 from ._checks import FloatArray
 
 __all__ = ["from_rotvec", "to_rotvec"]
@@ -21,6 +21,17 @@ __all__ = ["from_rotvec", "to_rotvec"]
 #: Below this ratio |u| / s, atan(x) / x is evaluated by its series 1 - x^2/3 (the next term,
 #: x^4/5 < 2e-33, is far below rounding), so that subnormal |u| keep their relative accuracy.
 _SERIES = 1e-8
+
+
+def _lengths(v: FloatArray) -> FloatArray:
+    """Row lengths of finite ``v``: one sum of squares, redone by scaling only for rows whose
+    squares underflow or overflow (lengths below 2**-480 or above 2**480)."""
+    n2 = np.einsum("...i,...i->...", v, v)
+    length = np.asarray(np.sqrt(n2))  # an array also for one vector, to be patched below
+    odd = (n2 < 2.0**-960) | (n2 > 2.0**960)
+    if odd.any():
+        length[odd] = _checks.row_norm(v[odd])
+    return length
 
 
 def from_rotvec(r: ArrayLike) -> FloatArray:
@@ -73,13 +84,13 @@ def from_rotvec(r: ArrayLike) -> FloatArray:
     array([1.e+00, 5.e-21, 0.e+00, 0.e+00])
     """
     vec = _checks.vector(r, "r")
-    theta = _checks.row_norm(vec)
+    theta = _lengths(vec)
     half = 0.5 * theta
     big = theta > 1e-150
     factor = np.sin(half, where=big, out=np.full_like(theta, 0.5))
     np.divide(factor, theta, out=factor, where=big)
     q = np.concatenate([np.cos(half)[..., None], vec * factor[..., None]], axis=-1)
-    return quaternion.canonical(q)
+    return _checks.canonical_rows(q)
 
 
 def to_rotvec(q: ArrayLike) -> FloatArray:
@@ -132,9 +143,9 @@ def to_rotvec(q: ArrayLike) -> FloatArray:
     [1e-12, -2e-12, 3e-12]
     """
     mantissa, _ = _checks.nonzero_quaternion(q)
-    arr = quaternion.canonical(mantissa)
+    arr = _checks.canonical_rows(mantissa)
     s, u = arr[..., 0], arr[..., 1:]
-    n = _checks.row_norm(u)
+    n = _lengths(u)
     small = n < _SERIES * s
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # in the branch not taken
         ratio = n / s
