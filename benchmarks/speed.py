@@ -1,7 +1,7 @@
 """Speed of rotors against scipy and numpy-quaternion, as ratios measured in one run.
 
 Run with ``make bench`` (or ``.venv/bin/python benchmarks/speed.py``; ``-n 1000`` for a quick
-run at one size, ``--only rotate`` for the cases whose name contains a word). For every public
+run at one size, ``--only rotate mul`` for the cases whose name starts with one of the words). For every public
 function of :mod:`rotors.quaternion` and every batch size it times three calls on the same
 inputs, alternately, and keeps the best of several repeats of each:
 
@@ -21,6 +21,7 @@ tested, because the machine may be shared and the absolute times drift.
 from __future__ import annotations
 
 import argparse
+import time
 import timeit
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
@@ -47,13 +48,19 @@ class Case:
     target: float | None = None  # the design's target ratio at this size, if it sets one
 
 
-def best_times(calls: list[Callable[[], object]], repeat: int) -> list[float]:
+CLOCKS = {"cpu": time.process_time, "wall": time.perf_counter}
+
+
+def best_times(calls: list[Callable[[], object]], repeat: int, clock: str = "cpu") -> list[float]:
     """Best per-call time in seconds of each of ``calls``, timed alternately.
 
     Every repeat times each call in turn, so all of them meet the same machine load and the
-    ratios stay meaningful on a busy machine even when the absolute times drift.
+    ratios stay meaningful on a busy machine even when the absolute times drift. The ``cpu``
+    clock counts the processor time of this process (all its threads, kernel time included),
+    so that time given to other processes on a shared machine is not counted; ``wall`` is the
+    elapsed time.
     """
-    timers = [timeit.Timer(call) for call in calls]
+    timers = [timeit.Timer(call, timer=CLOCKS[clock]) for call in calls]
     numbers = [max(1, t.autorange()[0] // 5) for t in timers]
     best = [float("inf")] * len(timers)
     for _ in range(repeat):
@@ -175,10 +182,13 @@ def main() -> None:
     parser.add_argument("-n", "--sizes", type=int, nargs="+", default=list(SIZES),
                         help="batch sizes (default: 1 1000 1000000)")
     parser.add_argument("--repeat", type=int, default=7, help="repeats, best taken (default 7)")
-    parser.add_argument("--only", default="", help="run only the cases whose name contains this")
+    parser.add_argument("--only", nargs="+", default=[""], metavar="WORD",
+                        help="run only the cases whose name starts with one of these words")
+    parser.add_argument("--clock", choices=sorted(CLOCKS), default="cpu",
+                        help="cpu: processor time of this process (default); wall: elapsed time")
     args = parser.parse_args()
     rng = np.random.default_rng(2018)
-    print(f"best of {args.repeat}, rotors, reference and floor timed alternately; "
+    print(f"best of {args.repeat} ({args.clock} clock), rotors, reference and floor timed alternately; "
           "ratio = rotors time / reference time, floor ratio = rotors time / floor time")
     header = (f"{'case':22} {'n':>9} {'rotors':>10} {'reference':>10} {'ratio':>6} {'target':>6}"
               f" {'floor':>10} {'/floor':>6}  reference")
@@ -187,7 +197,7 @@ def main() -> None:
         print()
         print(header)
         for case in cases(n, rng):
-            if args.only not in case.name:
+            if not case.name.startswith(tuple(args.only)):
                 continue
             if not hasattr(qt, case.function):
                 if case.function not in skipped:
@@ -197,7 +207,7 @@ def main() -> None:
                 continue
             result = case.ours()
             floor = floor_call(case.inputs, result)
-            t_ours, t_ref, t_floor = best_times([case.ours, case.theirs, floor], args.repeat)
+            t_ours, t_ref, t_floor = best_times([case.ours, case.theirs, floor], args.repeat, args.clock)
             ratio = t_ours / t_ref
             verdict = ""
             if case.target is not None:

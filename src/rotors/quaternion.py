@@ -27,26 +27,10 @@ __all__ = [
 ]
 
 
-def _product(p: FloatArray, q: FloatArray) -> FloatArray:
-    # Stacks [s, x, y, z, x, y] of p and q (see _blocks.STACKS):
-    # [s1, u1][s2, u2] = [s1 s2 - u1.u2, s1 u2 + s2 u1 + u1 x u2].
-    s1, u1, s2, u2 = p[0], p[1:4], q[0], q[1:4]
-    out = np.empty((4, p.shape[1]))
-    dots = u1 * u2
-    np.subtract(s1 * s2, (dots[0] + dots[1]) + dots[2], out=out[0])
-    cross = p[2:5] * q[3:6] - p[3:6] * q[2:5]
-    np.add(s1 * u2 + s2 * u1, cross, out=out[1:4])
-    return out
-
-
-def _product_one(s1: float, x1: float, y1: float, z1: float,
-                 s2: float, x2: float, y2: float, z2: float) -> tuple[float, ...]:
-    # _product for one pair of Python floats: the same operations in the same order, so the
-    # same bits (tested), at a tenth of the cost of numpy calls on one-element arrays.
-    return (s1 * s2 - ((x1 * x2 + y1 * y2) + z1 * z2),
-            (s1 * x2 + s2 * x1) + (y1 * z2 - z1 * y2),
-            (s1 * y2 + s2 * y1) + (z1 * x2 - x1 * z2),
-            (s1 * z2 + s2 * z1) + (x1 * y2 - y1 * x2))
+def _product(a: complex, b: complex, c: complex, d: complex) -> tuple[complex, complex]:
+    # Cayley-Dickson: q = (s + xi) + (y + zi) j is a pair of complex numbers (a, b), and
+    # (a + b j)(c + d j) = (ac - b conj(d)) + (ad + b conj(c)) j, because j z = conj(z) j.
+    return a * c - b * d.conjugate(), a * d + b * c.conjugate()
 
 
 def mul(p: ArrayLike, q: ArrayLike) -> FloatArray:
@@ -86,7 +70,7 @@ def mul(p: ArrayLike, q: ArrayLike) -> FloatArray:
     left = _checks.quaternion(p, "p", check_finite=False)
     right = _checks.quaternion(q, "q", check_finite=False)
     shape, rows = _blocks.broadcast_rows((left, right), "p and q")
-    out, finite = _blocks.apply(_product, 4, rows, _product_one)
+    out, finite = _blocks.apply(_product, 4, rows, np.complex128)
     if not (finite or np.isfinite(out).all()):  # every entry of p and q enters every component
         _checks.require_finite(left, "p")
         _checks.require_finite(right, "q")
@@ -179,8 +163,8 @@ _SAFE_NORM2 = (2.0**-16, 2.0**16)
 def _guarded(norm2: FloatArray | float) -> FloatArray | float:
     """Return ``norm2`` inside the safe range, else 0 or NaN: the caller's division then gives inf or NaN.
 
-    An array whose entries all lie inside is returned as it is, after two reductions (cheaper
-    than the four element-wise operations that mark the entries outside).
+    An array whose entries all lie inside is returned as it is after two reductions, cheaper
+    than the four element-wise operations that mark the entries outside.
     """
     low, high = _SAFE_NORM2
     if not isinstance(norm2, float) and low < norm2.min() and norm2.max() < high:
@@ -188,12 +172,10 @@ def _guarded(norm2: FloatArray | float) -> FloatArray | float:
     return norm2 * ((norm2 > low) * (norm2 < high))
 
 
-def _evaluate(formula: _blocks.Formula, one: _blocks.Twin, width: int, q: FloatArray,
-              v: FloatArray | None = None) -> FloatArray:
+def _evaluate(formula: _blocks.Formula, width: int, q: FloatArray, v: FloatArray | None = None) -> FloatArray:
     """Apply a rotation formula to rows of ``q`` (and ``v``), rescaling only the rows that need it.
 
-    ``formula`` (with ``one``, its twin on Python floats for a batch of one: see
-    :func:`rotors._blocks.apply`) must not depend on the scale of ``q`` and be linear in ``v``. Its division by
+    ``formula`` must not depend on the scale of ``q`` and be linear in ``v``. Its division by
     :func:`_guarded` :math:`|q|^2` makes a row's result non-finite wherever |q| is zero or far
     from 1, and a NaN or inf in the inputs does the same, so one check of the result replaces
     checks of the inputs. Only the rows that fail are looked at again: a non-finite input or a
@@ -201,72 +183,37 @@ def _evaluate(formula: _blocks.Formula, one: _blocks.Twin, width: int, q: FloatA
     of two (exact: the same rotation), and a result still beyond float64 is reported as such.
     """
     others = [] if v is None else [v]
-    out, finite = _blocks.apply(formula, width, [q, *others], one)
-    if finite or np.isfinite(out).all():  # the common case: checked block by block in cache
+    out, finite = _blocks.apply(formula, width, [q, *others])
+    if finite or np.isfinite(out).all():  # the common case: checked block by block, in cache
         return out
     with np.errstate(all="ignore"):  # row sums by BLAS: non-finite where a row is (or is huge)
         bad = ~np.isfinite(out @ np.ones(width))
     q_mantissa, _ = _checks.nonzero_quaternion(q[bad])  # names a NaN, an inf or a zero q
     if v is None:
-        again = _blocks.apply(formula, width, [q_mantissa], one)[0]
+        again = _blocks.apply(formula, width, [q_mantissa])[0]
     else:
         v_mantissa, v_exponent = _checks.row_scaled(_checks.require_finite(v[bad], "v"))
         with np.errstate(over="ignore"):  # an overflow is reported just below
-            again = np.ldexp(_blocks.apply(formula, width, [q_mantissa, v_mantissa], one)[0], v_exponent[:, None])
+            again = np.ldexp(_blocks.apply(formula, width, [q_mantissa, v_mantissa])[0], v_exponent[:, None])
     out[bad] = _checks.finite_result(again, "the result")
     return out
 
 
-def _rotated(q: FloatArray, v: FloatArray) -> FloatArray:
-    # The sandwich q v q^-1 written out for any nonzero q = [s, u], on stacks [s, x, y, z, x, y]
-    # and [a, b, c, a, b] (see _blocks.STACKS):
+def _rotated(s: float, x: float, y: float, z: float, a: float, b: float, c: float) -> tuple:
+    # The sandwich q v q^-1 written out for any nonzero q = [s, u]:
     # v' = ((s^2 - u.u) v + 2 (u.v) u + 2 s (u x v)) / |q|^2, the form that rounds least.
-    s, u, vec = q[0], q[1:4], v[0:3]
     ss = s * s
-    squares = u * u
-    uu = (squares[0] + squares[1]) + squares[2]
+    uu = x * x + y * y + z * z
     norm2 = _guarded(ss + uu)
-    dots = u * vec
-    d = 2.0 * ((dots[0] + dots[1]) + dots[2])
-    cross = q[2:5] * v[2:5] - q[3:6] * v[1:4]
-    return ((ss - uu) * vec + d * u + (2.0 * s) * cross) / norm2
-
-
-#: Rows per block of the one-rotation path: its blocks (in, out and a transposed copy of out)
-#: stay in L2 cache, and are long enough that BLAS runs at full speed.
-_MATRIX_BLOCK_ROWS = 16384
-
-
-def _matrix_product(matrix: FloatArray, vectors: FloatArray) -> tuple[FloatArray, bool]:
-    r"""Return the (n, 3) rows ``matrix @ v`` of the (n, 3) ``vectors`` and whether a check passed.
-
-    Each block is computed as :math:`(R V^{\mathsf T})^{\mathsf T}`, with the long axis last
-    for BLAS (twice as fast as :math:`V R^{\mathsf T}`), then copied into the C-ordered result
-    while it is in cache, where its sum is also taken: a finite sum means finite entries, so
-    the check costs no pass over memory (as in :func:`rotors._blocks.apply`).
-    """
-    n = vectors.shape[0]
-    out = np.empty((n, 3))
-    finite = True
-    with np.errstate(all="ignore"):  # NaN, inf and overflow are reported by the caller
-        for start in range(0, n, _MATRIX_BLOCK_ROWS):
-            stop = min(start + _MATRIX_BLOCK_ROWS, n)
-            block = matrix @ vectors[start:stop].T
-            finite = finite and math.isfinite(np.add.reduce(block, axis=None))
-            out[start:stop] = block.T
-    return out, finite
-
-
-def _rotated_one(s: float, x: float, y: float, z: float, a: float, b: float, c: float) -> tuple[float, ...]:
-    # _rotated for one pair of Python floats: the same operations in the same order (tested).
-    ss = s * s
-    uu = (x * x + y * y) + z * z
-    norm2 = _guarded(ss + uu)
-    d = 2.0 * ((x * a + y * b) + z * c)
-    p, t = ss - uu, 2.0 * s
-    return ((p * a + d * x + t * (y * c - z * b)) / norm2,
-            (p * b + d * y + t * (z * a - x * c)) / norm2,
-            (p * c + d * z + t * (x * b - y * a)) / norm2)
+    p = ss - uu
+    d = 2.0 * (x * a + y * b + z * c)
+    t = 2.0 * s
+    wx = y * c - z * b
+    wy = z * a - x * c
+    wz = x * b - y * a
+    return ((p * a + d * x + t * wx) / norm2,
+            (p * b + d * y + t * wy) / norm2,
+            (p * c + d * z + t * wz) / norm2)
 
 
 def rotate(q: ArrayLike, v: ArrayLike) -> FloatArray:
@@ -306,47 +253,29 @@ def rotate(q: ArrayLike, v: ArrayLike) -> FloatArray:
     vec = _checks.vector(v, check_finite=False)
     if arr.size == 4 and vec.size > 3:
         shape = _checks.batch_shape(arr.shape[:-1], vec.shape[:-1], names="q and v")
-        matrix = _evaluate(_matrix, _matrix_one, 9, arr.reshape(1, 4)).reshape(3, 3)
-        out, finite = _matrix_product(matrix, vec.reshape(-1, 3))
-        if finite or np.isfinite(out).all():
-            return out.reshape(shape + (3,))
+        matrix = _evaluate(_matrix, 9, arr.reshape(1, 4)).reshape(3, 3)
+        # (R v^T)^T, with the long axis last for BLAS: twice as fast as v @ R^T (or as a blocked
+        # product copied into C order). Checked by one sum of the contiguous R v^T, finite only
+        # if every entry is; a sum that overflows falls back to looking at the entries.
+        with np.errstate(all="ignore"):  # NaN, inf and overflow are caught just below
+            product = matrix @ vec.reshape(-1, 3).T
+            if math.isfinite(np.add.reduce(product, axis=None)) or np.isfinite(product).all():
+                return product.T.reshape(shape + (3,))
         arr = np.broadcast_to(arr, shape + (4,))  # NaN, inf or overflow: let the rows tell
     shape, rows = _blocks.broadcast_rows((arr, vec), "q and v")
-    return _evaluate(_rotated, _rotated_one, 3, *rows).reshape(shape + (3,))
+    return _evaluate(_rotated, 3, *rows).reshape(shape + (3,))
 
 
-#: Row-major order of the matrix entries in the stack that _matrix builds: the diagonal, then
-#: (R01, R12, R20), then (R10, R21, R02).
-_MATRIX_ORDER = [0, 3, 8, 6, 1, 4, 5, 7, 2]
-
-
-def _matrix(q: FloatArray) -> FloatArray:
-    # Row-major entries of the matrix of q v q^-1, with f = 2 / |q|^2, on the stack
-    # [s, x, y, z, x, y] (see _blocks.STACKS).
-    s, u, turned = q[0], q[1:4], q[1:6]
-    squares = u * u
-    f = 2.0 / _guarded(s * s + ((squares[0] + squares[1]) + squares[2]))
-    fu = f * turned               # fx, fy, fz, fx, fy
-    diagonal = fu * turned        # fxx, fyy, fzz, fxx, fyy
-    mixed = fu[:3] * q[2:5]       # fxy, fyz, fzx
-    scalar = fu[2:5] * s          # fsz, fsx, fsy
-    entries = np.empty((9, q.shape[1]))
-    np.subtract(1.0, diagonal[1:4] + diagonal[2:5], out=entries[0:3])
-    np.subtract(mixed, scalar, out=entries[3:6])
-    np.add(mixed, scalar, out=entries[6:9])
-    return entries[_MATRIX_ORDER]
-
-
-def _matrix_one(s: float, x: float, y: float, z: float) -> tuple[float, ...]:
-    # _matrix for one quaternion of Python floats: the same operations in the same order (tested).
-    f = 2.0 / _guarded(s * s + ((x * x + y * y) + z * z))
+def _matrix(s: float, x: float, y: float, z: float) -> tuple:
+    # Row-major entries of the matrix of q v q^-1, with f = 2 / |q|^2.
+    f = 2.0 / _guarded(s * s + x * x + y * y + z * z)
     fx, fy, fz = f * x, f * y, f * z
     xx, yy, zz = fx * x, fy * y, fz * z
-    xy, yz, zx = fx * y, fy * z, fz * x
-    sz, sx, sy = fz * s, fx * s, fy * s
-    return (1.0 - (yy + zz), xy - sz, zx + sy,
-            xy + sz, 1.0 - (zz + xx), yz - sx,
-            zx - sy, yz + sx, 1.0 - (xx + yy))
+    xy, xz, yz = fx * y, fx * z, fy * z
+    sx, sy, sz = fx * s, fy * s, fz * s
+    return (1.0 - (yy + zz), xy - sz, xz + sy,
+            xy + sz, 1.0 - (xx + zz), yz - sx,
+            xz - sy, yz + sx, 1.0 - (xx + yy))
 
 
 def to_matrix(q: ArrayLike) -> FloatArray:
@@ -383,7 +312,7 @@ def to_matrix(q: ArrayLike) -> FloatArray:
     """
     arr = _checks.quaternion(q, check_finite=False)  # checked through the result
     shape, rows = _blocks.broadcast_rows((arr,), "q")
-    return _evaluate(_matrix, _matrix_one, 9, rows[0]).reshape(shape + (3, 3))
+    return _evaluate(_matrix, 9, rows[0]).reshape(shape + (3, 3))
 
 
 def canonical(q: ArrayLike) -> FloatArray:
