@@ -10,6 +10,10 @@ Modules, one idea each, in the order the book introduces them:
 
 :class:`GimbalLockWarning` is the warning of :func:`rotors.quaternion.to_euler` at gimbal lock.
 
+Input: arrays, lists and scalars of integers or floats; booleans, strings, complex and object
+arrays are refused. float32 input is computed, and returned, in float64, so that every result
+meets the float64 accuracy bound its docstring states.
+
 Conventions: scalar-first quaternions ``[s, x, y, z]``, Hamilton product (ij = k), active
 rotations v' = q v q^-1, right-handed axes, radians.
 """

@@ -134,3 +134,14 @@ def canonical_rows(q: FloatArray) -> FloatArray:
         first = np.take_along_axis(rest, np.argmax(rest != 0.0, axis=-1)[:, None], axis=-1)[:, 0]
         flip[tie] = first < 0.0
     return np.where(flip[..., None], -q, q) + 0.0  # + 0.0 turns -0.0 into +0.0
+
+
+def lengths(v: FloatArray) -> FloatArray:
+    """Row lengths of finite ``v``: one sum of squares, redone by :func:`row_norm` only for
+    the rows whose squares underflow or overflow (lengths below 2**-480 or above 2**480)."""
+    n2 = np.einsum("...i,...i->...", v, v)
+    length = np.asarray(np.sqrt(n2))  # an array also for one row, to be patched below
+    odd = (n2 < 2.0**-960) | (n2 > 2.0**960)
+    if odd.any():
+        length[odd] = row_norm(v[odd])
+    return length

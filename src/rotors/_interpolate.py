@@ -78,7 +78,7 @@ def exp(q: ArrayLike) -> FloatArray:
     """
     arr = _checks.quaternion(q)
     u = arr[..., 1:]
-    theta = _checks.row_norm(u)
+    theta = _checks.lengths(u)
     with np.errstate(over="ignore"):
         scale = np.exp(arr[..., 0])
     _checks.finite_result(scale, "exp(q)")
@@ -134,7 +134,7 @@ def log(q: ArrayLike) -> FloatArray:
     """
     mantissa, exponent = _checks.nonzero_quaternion(q)
     s, u = mantissa[..., 0], mantissa[..., 1:]
-    n = _checks.row_norm(u)
+    n = _checks.lengths(u)
     angle = np.arctan2(n, s)
     real = 0.5 * np.log(s * s + n * n) + exponent * _LN2
     has_axis = n > 0.0
@@ -218,7 +218,7 @@ def slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> FloatArray:
     shape = _checks.batch_shape(a.shape[:-1], tt.shape, names="q0, q1 and t")
     flip = np.einsum("...i,...i->...", a, b) < 0.0
     b = np.where(flip[..., None], -b, b)
-    omega = 2.0 * np.arctan2(_checks.row_norm(b - a), _checks.row_norm(b + a))
+    omega = 2.0 * np.arctan2(_checks.lengths(b - a), _checks.lengths(b + a))
     rest = 1.0 - tt
     base = _sinc(omega)  # >= 2 / pi: Omega <= pi / 2 after the flip
     c0 = rest * (_sinc(rest * omega) / base)  # exactly 1 at t = 0, and 0 at t = 1
@@ -293,5 +293,5 @@ def angle_between(p: ArrayLike, q: ArrayLike) -> FloatArray:
     wx = sa * dx - ds * xa - (ya * dz - za * dy)
     wy = sa * dy - ds * ya - (za * dx - xa * dz)
     wz = sa * dz - ds * za - (xa * dy - ya * dx)
-    w = _checks.row_norm(np.stack([wx, wy, wz], axis=-1))
+    w = _checks.lengths(np.stack([wx, wy, wz], axis=-1))
     return (2.0 * np.arctan2(w, np.abs(dot)))[()]

@@ -23,17 +23,6 @@ __all__ = ["from_rotvec", "to_rotvec"]
 _SERIES = 1e-8
 
 
-def _lengths(v: FloatArray) -> FloatArray:
-    """Row lengths of finite ``v``: one sum of squares, redone by scaling only for rows whose
-    squares underflow or overflow (lengths below 2**-480 or above 2**480)."""
-    n2 = np.einsum("...i,...i->...", v, v)
-    length = np.asarray(np.sqrt(n2))  # an array also for one vector, to be patched below
-    odd = (n2 < 2.0**-960) | (n2 > 2.0**960)
-    if odd.any():
-        length[odd] = _checks.row_norm(v[odd])
-    return length
-
-
 def from_rotvec(r: ArrayLike) -> FloatArray:
     r"""Return the unit quaternion of the rotation vector(s) ``r``: a turn by :math:`|\mathbf{r}|` about :math:`\mathbf{r}`.
 
@@ -84,7 +73,7 @@ def from_rotvec(r: ArrayLike) -> FloatArray:
     array([1.e+00, 5.e-21, 0.e+00, 0.e+00])
     """
     vec = _checks.vector(r, "r")
-    theta = _lengths(vec)
+    theta = _checks.lengths(vec)
     half = 0.5 * theta
     big = theta > 1e-150
     factor = np.sin(half, where=big, out=np.full_like(theta, 0.5))
@@ -145,7 +134,7 @@ def to_rotvec(q: ArrayLike) -> FloatArray:
     mantissa, _ = _checks.nonzero_quaternion(q)
     arr = _checks.canonical_rows(mantissa)
     s, u = arr[..., 0], arr[..., 1:]
-    n = _lengths(u)
+    n = _checks.lengths(u)
     small = n < _SERIES * s
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # in the branch not taken
         ratio = n / s
