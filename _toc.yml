@@ -9,3 +9,6 @@ parts:
       - file: chapters/03_algebra
       - file: chapters/04_sides
       - file: chapters/05_sandwich
+  - caption: "Appendices"
+    chapters:
+      - file: chapters/api

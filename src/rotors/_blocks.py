@@ -12,6 +12,7 @@ arithmetic (and ``.conjugate()``), so it runs unchanged on Python numbers and on
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import numpy as np
@@ -40,14 +41,17 @@ def broadcast_rows(arrays: tuple[FloatArray, ...], names: str) -> tuple[tuple[in
     return shape, rows
 
 
-def apply(formula: Formula, width: int, rows: list[FloatArray], dtype: type = np.float64) -> FloatArray:
-    """Return the (n, width) float array of ``formula`` applied row by row to ``rows``.
+def apply(formula: Formula, width: int, rows: list[FloatArray], dtype: type = np.float64) -> tuple[FloatArray, bool]:
+    """Return the (n, width) float array of ``formula`` applied row by row to ``rows``, and a check.
 
     The columns of every row array, viewed as ``dtype`` (``np.complex128`` pairs up
     neighbouring floats), are passed as positional arguments; ``formula`` returns the output
     columns, ``width`` floats in all. Floating-point exceptions (a division by zero, an
     overflow) are not raised here: they leave inf or NaN in the result, for the caller to
-    check and explain.
+    check and explain. The second value is True when the sum of every block of the result is
+    finite, as it is whenever every entry is finite and the entries are not near the float limit:
+    the sum is taken while the block is still in cache, so this check costs no pass over memory.
+    When it is False, the caller looks at the entries themselves.
     """
     n = rows[0].shape[0]
     # Python's complex product rounds differently from numpy's (which may fuse multiply-adds),
@@ -58,8 +62,10 @@ def apply(formula: Formula, width: int, rows: list[FloatArray], dtype: type = np
             result = formula(*scalars)
         except (ZeroDivisionError, OverflowError):
             result = [np.nan] * width
-        return np.array(result, dtype=dtype).view(np.float64).reshape(1, width)
+        out = np.array(result, dtype=dtype).view(np.float64).reshape(1, width)
+        return out, bool(np.isfinite(out).all())
     out = np.empty((n, width))
+    finite = True
     columns_out = out.view(dtype)
     with np.errstate(all="ignore"):
         for start in range(0, n, BLOCK_ROWS):
@@ -67,4 +73,5 @@ def apply(formula: Formula, width: int, rows: list[FloatArray], dtype: type = np
             columns = [c for r in rows for c in r[block].view(dtype).T]
             for j, column in enumerate(formula(*columns)):
                 columns_out[block, j] = column
-    return out
+            finite = finite and math.isfinite(np.add.reduce(out[block], axis=None))
+    return out, finite

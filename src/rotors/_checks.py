@@ -20,11 +20,12 @@ IntArray = NDArray[np.int64]
 def numeric(x: ArrayLike, name: str, *, dtype: type = np.float64) -> NDArray:
     """Return ``x`` as an array of ``dtype``, raising ValueError if it is not made of numbers.
 
-    Strings are refused (numpy would parse them), and so are complex numbers where ``dtype`` is real.
+    Strings are refused (numpy would parse them), and so are booleans (a mask passed by mistake
+    is no coordinate), object arrays, and complex numbers where ``dtype`` is real.
     """
     raw = np.asarray(x)
     is_complex = np.dtype(dtype).kind == "c"
-    if raw.dtype.kind not in ("biufc" if is_complex else "biuf"):
+    if raw.dtype.kind not in ("iufc" if is_complex else "iuf"):
         raise ValueError(f"{name} must be {'numbers' if is_complex else 'real numbers'}, got {x!r}")
     return raw.astype(dtype, copy=False)
 
@@ -119,3 +120,28 @@ def batch_shape(*shapes: tuple[int, ...], names: str) -> tuple[int, ...]:
     except ValueError as exc:
         pretty = ", ".join(str(s) for s in shapes)
         raise ValueError(f"the leading shapes of {names} do not broadcast: {pretty}") from exc
+
+
+def canonical_rows(q: FloatArray) -> FloatArray:
+    """Return a new array of the rows of finite (..., 4) ``q`` or their negatives, whichever
+    has its first nonzero component positive (no negative zeros): the sign rule of
+    :func:`rotors.quaternion.canonical`, in two passes where the scalar part decides."""
+    s = q[..., 0]
+    flip = np.asarray(s < 0.0)  # an array also for one quaternion, to be patched below
+    tie = s == 0.0  # half-turns (and zero rows): decided by x, then y, then z
+    if tie.any():
+        rest = q[tie][:, 1:]
+        first = np.take_along_axis(rest, np.argmax(rest != 0.0, axis=-1)[:, None], axis=-1)[:, 0]
+        flip[tie] = first < 0.0
+    return np.where(flip[..., None], -q, q) + 0.0  # + 0.0 turns -0.0 into +0.0
+
+
+def lengths(v: FloatArray) -> FloatArray:
+    """Row lengths of finite ``v``: one sum of squares, redone by :func:`row_norm` only for
+    the rows whose squares underflow or overflow (lengths below 2**-480 or above 2**480)."""
+    n2 = np.einsum("...i,...i->...", v, v)
+    length = np.asarray(np.sqrt(n2))  # an array also for one row, to be patched below
+    odd = (n2 < 2.0**-960) | (n2 > 2.0**960)
+    if odd.any():
+        length[odd] = row_norm(v[odd])
+    return length
