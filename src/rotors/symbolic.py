@@ -51,6 +51,9 @@ import mpmath
 import sympy as sp
 from sympy.algebras.quaternion import Quaternion
 from sympy.core.function import AppliedUndef
+from sympy.polys.fields import FracField
+from sympy.polys.orderings import lex
+from sympy.polys.rings import PolyRing
 
 __all__ = ["is_identity", "vector", "quaternion"]
 
@@ -227,12 +230,15 @@ def _check_defined(side: sp.Matrix, units: list[tuple[sp.Symbol, ...]], name: st
     Every base of a negative power (after ``tan``, ``sec``, ... become quotients of ``sin`` and
     ``cos``) is reduced by the same algebra that decides identities.
     """
+    seen: set[sp.Expr] = set()
     for entry in side:
         rewritten = _to_sin_cos(entry)
         if rewritten.has(sp.zoo, sp.nan):  # a quotient that collapsed to 1/0 on rewriting
             raise ValueError(f"{name} is undefined everywhere: it divides by zero ({_shown(entry)})")
         powers = rewritten.atoms(sp.Pow)
-        for base in {p.base for p in powers if p.exp.is_negative}:
+        bases = {p.base for p in powers if p.exp.is_negative} - seen
+        seen |= bases  # each denominator once, however many entries share it
+        for base in bases:
             if _algebraically_zero(base, units):
                 raise ValueError(
                     f"{name} is undefined everywhere: its denominator {_shown(base)} is zero "
@@ -253,35 +259,73 @@ def _algebraically_zero_all(pairs: list[tuple[sp.Expr, sp.Expr]], units: list[tu
 
 
 class _Relations:
-    """Polynomial relations ``leading**2 + ... = 0`` in fresh or given variables, with their order."""
+    """Polynomial relations ``leading**n + ... = 0`` in fresh or given variables, with their order.
+
+    The variables are ordered for lex order: the leading variable of each relation first (newer
+    radicals before everything they are built from), then the rest. The relations the checker
+    makes have pairwise coprime leading terms (:math:`C^2, i^2, k_1^2, r^2, ...`) and so form a
+    Gröbner basis as they stand; when a relation breaks that (a radical with a denominator, a
+    caller's constraint), :meth:`basis` computes a true Gröbner basis with ``sympy.groebner``.
+    """
 
     def __init__(self) -> None:
         self.polys: list[sp.Expr] = []
         self.leading: list[sp.Symbol] = []
         self.trailing: list[sp.Symbol] = []
+        self._basis: list[sp.Expr] | None = None
 
-    def add(self, leading: sp.Symbol, trailing: tuple[sp.Symbol, ...], poly: sp.Expr) -> None:
+    def add(self, leading: sp.Symbol, trailing: tuple[sp.Symbol, ...], poly: sp.Expr, *, front: bool = False) -> None:
         self.polys.append(poly)
-        self.leading.append(leading)
+        if front:
+            self.leading.insert(0, leading)
+        else:
+            self.leading.append(leading)
         self.trailing.extend(trailing)
+        self._basis = None
 
     def unit(self, comps: tuple[sp.Symbol, ...]) -> None:
         self.add(comps[0], comps[1:], sum(c**2 for c in comps) - 1)
 
+    def constraint(self, poly: sp.Expr) -> None:
+        """A caller's relation ``poly = 0``, with no designated leading variable."""
+        self.polys.append(poly)
+        self.trailing.extend(sorted(poly.free_symbols, key=str))
+        self._basis = None
+
     def gens(self, expr: sp.Expr) -> list[sp.Expr]:
-        """Generators for lex order: leading variables first, so each relation's leading term is a square."""
+        """Generators for lex order: leading variables first, so each relation's leading term is a power."""
         others = list(sp.Poly(expr).gens) if expr.free_symbols else []
         return list(dict.fromkeys(self.leading + self.trailing + others))
+
+    def basis(self) -> list[sp.Expr]:
+        """The relations as a Gröbner basis for lex order in :meth:`gens`."""
+        if self._basis is None:
+            gens = self.gens(sp.Add(*self.polys))
+            leads = [sp.Poly(p, *gens).monoms(order="lex")[0] for p in self.polys]
+            coprime = all(
+                not any(x and y for x, y in zip(m, n)) for i, m in enumerate(leads) for n in leads[i + 1:]
+            )
+            self._basis = self.polys if coprime else list(sp.groebner(self.polys, *gens, order="lex").exprs)
+        return self._basis
 
     def remainder(self, expr: sp.Expr) -> sp.Expr:
         if not self.polys or not expr.free_symbols:
             return expr
-        _, rem = sp.reduced(expr, self.polys, *self.gens(expr), order="lex")
-        return rem
+        basis = self.basis()
+        gens = self.gens(expr)
+        try:  # sparse polynomial arithmetic over QQ: much faster than sympy expressions
+            ring = PolyRing(gens, sp.QQ, lex)
+            return ring.from_expr(expr).rem([ring.from_expr(g) for g in basis]).as_expr()
+        except (ValueError, sp.polys.polyerrors.CoercionFailed):  # irrational coefficients
+            _, rem = sp.reduced(expr, basis, *gens, order="lex")
+            return rem
 
 
 def _to_sin_cos(expr: sp.Expr) -> sp.Expr:
     """Rewrite tan, cot, sec, csc with sin and cos, hyperbolic functions and exp(a + ib) with exp and sin, cos."""
+    present = {type(f) for f in expr.atoms(sp.Function)}
+    if not present & {sp.tan, sp.cot, sp.sec, sp.csc, sp.sinh, sp.cosh, sp.tanh, sp.exp}:
+        return expr  # nothing to rewrite (a walk over a large matrix entry costs)
     expr = expr.replace(sp.tan, lambda x: sp.sin(x) / sp.cos(x))
     expr = expr.replace(sp.cot, lambda x: sp.cos(x) / sp.sin(x))
     expr = expr.replace(sp.sec, lambda x: 1 / sp.cos(x))
@@ -318,22 +362,25 @@ def _reduce_radicands(expr: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.E
     return expr.replace(lambda e: isinstance(e, sp.Pow), reduce_base)
 
 
-def _linear_part(arg: sp.Expr, angles: set[sp.Symbol]) -> tuple[dict[sp.Symbol, sp.Rational], sp.Expr] | None:
-    """Return ``({angle: rational coefficient}, constant)`` if ``arg`` is such a combination, else None.
+def _linear_part(arg: sp.Expr, angles: set[sp.Symbol]) -> tuple[dict[sp.Expr, sp.Rational], sp.Expr] | None:
+    """Return ``({monomial: rational coefficient}, constant)`` if ``arg`` is a polynomial in the angles, else None.
 
-    Each term must be literally a rational times one angle symbol, or free of symbols: the
-    coefficients are read, never simplified, so the expansion uses exactly these numbers.
+    The argument must be a sum of terms, each literally a rational times a product of powers of
+    angle symbols (``t*Omega``, ``a**2``), or free of symbols: the coefficients are read, never
+    simplified, so the expansion uses exactly these numbers. Each monomial is a base angle of
+    its own, so ``sin((1 - t)*Omega)`` is expanded in ``Omega`` and ``t*Omega``.
     """
-    coeffs: dict[sp.Symbol, sp.Rational] = {}
+    coeffs: dict[sp.Expr, sp.Rational] = {}
     constant = sp.Integer(0)
     for term in sp.Add.make_args(sp.expand(arg)):
         if not term.free_symbols:
             constant += term
             continue
-        c, sym = term.as_coeff_Mul()
-        if not (c.is_Rational and sym in angles):
+        c, monomial = term.as_coeff_Mul()
+        factors = [f.as_base_exp() for f in sp.Mul.make_args(monomial)]
+        if not (c.is_Rational and all(b in angles and e.is_Integer and e > 0 for b, e in factors)):
             return None
-        coeffs[sym] = coeffs.get(sym, sp.Integer(0)) + c
+        coeffs[monomial] = coeffs.get(monomial, sp.Integer(0)) + c
     return coeffs, constant
 
 
@@ -355,13 +402,12 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
     # base angles: theta = L * phi with L the lcm of the denominators of theta's coefficients,
     # so that every argument is an integer combination of base angles plus a constant
     linear = {f: _linear_part(f.args[0], angles) for f in trig}
-    denominators: dict[sp.Symbol, list[int]] = {}
+    denominators: dict[sp.Expr, list[int]] = {}
     for part in linear.values():
         for sym, c in (part[0] if part else {}).items():
             denominators.setdefault(sym, []).append(int(c.q))
-    base = {sym: sp.Dummy(f"{sym.name}_base", real=True) for sym in denominators}
+    base = {sym: sp.Dummy(f"{sym}_base", real=True) for sym in denominators}
     scale = {sym: reduce(lcm, dens, 1) for sym, dens in denominators.items()}
-    rescale = {sym: scale[sym] * base[sym] for sym in base}
     # an argument that is not linear (sin(a*b), ...), or a multiple beyond _MAX_MULTIPLE, is an
     # angle of its own: still sound, only its relation to other angles is not used
     opaque: dict[sp.Expr, sp.Symbol] = {}
@@ -410,7 +456,6 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
         return cos_total, sin_total
 
     expr = diff.xreplace({f: expand(f)[0 if f.func is sp.cos else 1] for f in trig})
-    expr = expr.xreplace(rescale)
 
     imaginary = sp.Dummy("i")
     relations.add(imaginary, (), imaginary**2 + 1)
@@ -418,6 +463,10 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
     for comps in units:
         relations.unit(comps)
 
+    expr = _reduce_denominators(expr, relations)
+    fast = _reduced_numerator(expr, relations)
+    if fast is not None:
+        return fast
     numerator, _ = sp.fraction(sp.together(sp.expand(expr)))
     numerator = sp.expand(numerator)
     if not numerator.free_symbols:
@@ -427,6 +476,53 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
         return remainder
     coefficients = sp.Poly(remainder, *relations.gens(remainder)).coeffs()
     return sp.Integer(0) if all(_constant_is_zero(c) for c in coefficients) else remainder
+
+
+def _reduce_denominators(expr: sp.Expr, relations: _Relations) -> sp.Expr:
+    """Replace each polynomial denominator by its remainder modulo the relations.
+
+    The two agree wherever the relations hold, and a denominator such as :math:`|pq|^2` that
+    reduces to 1 for unit quaternions then costs nothing in the fraction arithmetic.
+    """
+    replacements = {}
+    for power in expr.atoms(sp.Pow):
+        if power.exp.is_Integer and power.exp < 0 and power.base.free_symbols:
+            base = _poly_remainder(power.base, relations)
+            if base is not None and base != 0:
+                replacements[power] = base**power.exp
+    return expr.xreplace(replacements) if replacements else expr
+
+
+def _poly_remainder(poly: sp.Expr, relations: _Relations) -> sp.Expr | None:
+    """The remainder of the polynomial ``poly`` (rational coefficients), or None if it is not one."""
+    gens = list(dict.fromkeys(relations.leading + relations.trailing + sorted(poly.free_symbols, key=str)))
+    try:
+        ring = PolyRing(gens, sp.QQ, lex)
+        element = ring.from_expr(poly)
+        basis = [ring.from_expr(g) for g in relations.basis()]
+    except (ValueError, sp.polys.polyerrors.CoercionFailed):
+        return None
+    return element.rem(basis).as_expr() if basis else element.as_expr()
+
+
+def _reduced_numerator(expr: sp.Expr, relations: _Relations) -> sp.Expr | None:
+    """The remainder of the numerator of ``expr``, by sparse arithmetic over QQ; None if that cannot represent it.
+
+    ``expr`` must be a rational function with rational coefficients of its free symbols (no
+    ``exp(x)``, no ``sqrt(2)``); the fraction is put over one denominator and cancelled by
+    sympy's polynomial field, without expanding sympy expressions, then the numerator is
+    divided by the Gröbner basis of the relations.
+    """
+    gens = list(dict.fromkeys(relations.leading + relations.trailing + sorted(expr.free_symbols, key=str)))
+    if not gens:
+        return None
+    try:
+        field = FracField(gens, sp.QQ, lex)
+        numerator = field.from_expr(expr).numer
+        basis = [field.ring.from_expr(g) for g in relations.basis()]
+    except (ValueError, sp.polys.polyerrors.CoercionFailed):
+        return None
+    return numerator.rem(basis).as_expr() if basis else numerator.as_expr()
 
 
 def _constant_is_zero(value: sp.Expr) -> bool:
