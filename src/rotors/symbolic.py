@@ -55,6 +55,8 @@ from sympy.polys.fields import FracField
 from sympy.polys.orderings import lex
 from sympy.polys.rings import PolyRing
 
+from ._radicals import Radicals
+
 __all__ = ["is_identity", "vector", "quaternion"]
 
 _DIGITS = 60  # working precision of the numerical check; differences below 10**-(_DIGITS - 20) pass
@@ -64,6 +66,7 @@ _MAX_MULTIPLE = 64  # sin(n phi) for |n| up to this is expanded in sin(phi), cos
 _UNSUPPORTED = (sp.Derivative, sp.Integral, sp.Subs, sp.Sum, sp.Product, sp.Limit, sp.Order,
                 sp.polys.rootoftools.RootOf, sp.RootSum)
 _SAMPLES = 3
+_MAX_DRAWS = 100  # draws to find _SAMPLES points where the nonnegative expressions are >= 0
 #: Assumptions a symbol may carry: none, or "real". Others (positive, integer, ...) let sympy
 #: simplify while an expression is built, which "for all real values" would not allow.
 _ALLOWED_ASSUMPTIONS = (sp.Symbol("x").assumptions0, sp.Symbol("x", real=True).assumptions0)
@@ -153,7 +156,15 @@ def _unit_components(vectors: Iterable[object]) -> list[tuple[sp.Symbol, ...]]:
     return result
 
 
-def is_identity(lhs: object, rhs: object, *, unit: Iterable[object] = ()) -> bool:
+def is_identity(
+    lhs: object,
+    rhs: object,
+    *,
+    unit: Iterable[object] = (),
+    nonnegative: Iterable[object] = (),
+    constraints: Iterable[object] = (),
+    differentiate: bool = False,
+) -> bool:
     r"""Decide whether ``lhs == rhs`` for all real values of their symbols.
 
     Parameters
@@ -205,24 +216,67 @@ def is_identity(lhs: object, rhs: object, *, unit: Iterable[object] = ()) -> boo
     >>> symbolic.is_identity(sp.sqrt(1 - sp.sin(x)**2), sp.Abs(sp.cos(x)))  # true, not proved
     False
     """
+    if differentiate:
+        lhs, rhs = _differentiated(lhs), _differentiated(rhs)
     left, right = _as_matrix(lhs, "lhs"), _as_matrix(rhs, "rhs")
     if left.shape != right.shape:
         raise ValueError(f"the two sides have different shapes: {left.shape} and {right.shape}")
     units = _unit_components(unit)
-    real = {s: sp.Dummy(s.name, real=True) for s in (left.free_symbols | right.free_symbols)}
+    assumed = [_as_scalar(e, "nonnegative") for e in nonnegative]
+    zeros = [_as_scalar(e, "constraints") for e in constraints]
+    extra = sp.Tuple(*assumed, *zeros).free_symbols
+    real = {s: sp.Dummy(s.name, real=True) for s in (left.free_symbols | right.free_symbols | extra)}
     real.update({s: sp.Dummy(s.name, real=True) for comps in units for s in comps if s not in real})
     left, right = left.xreplace(real), right.xreplace(real)
     units = [tuple(real[s] for s in comps) for comps in units]
-    _check_defined(left, units, "lhs")
-    _check_defined(right, units, "rhs")
+    assumed, zeros = [e.xreplace(real) for e in assumed], [e.xreplace(real) for e in zeros]
+    assumptions = (assumed, zeros) if assumed or zeros else ()
+    _check_defined(left, units, "lhs", *assumptions)
+    _check_defined(right, units, "rhs", *assumptions)
     pairs = list(zip(left, right))
-    if _numerically_equal(pairs, units) or _numerically_equal(pairs, units, digits=_MORE_DIGITS):
+    if zeros:  # random points do not satisfy the constraints: the algebra alone decides
+        return _algebraically_zero_all(pairs, units, *assumptions)
+    if _numerically_equal(pairs, units, nonnegative=assumed) or _numerically_equal(
+        pairs, units, digits=_MORE_DIGITS, nonnegative=assumed
+    ):
         # (the second look: a true identity whose terms cancel beyond 40 digits)
-        return _algebraically_zero_all(pairs, units)
+        return _algebraically_zero_all(pairs, units, *assumptions)
     return False
 
 
-def _check_defined(side: sp.Matrix, units: list[tuple[sp.Symbol, ...]], name: str) -> None:
+def _as_scalar(item: object, name: str) -> sp.Expr:
+    """One entry of ``nonnegative`` or ``constraints`` as an expression (``Eq(a, b)`` as ``a - b``)."""
+    if isinstance(item, sp.Equality) and name == "constraints":
+        item = item.lhs - item.rhs
+    matrix = _as_matrix(item, name)
+    if matrix.shape != (1, 1):
+        raise ValueError(f"each entry of {name} must be a scalar expression, got {item!r}")
+    return matrix[0, 0]
+
+
+def _differentiated(side: object) -> object:
+    """``side`` with every ``Derivative`` evaluated; a derivative of a Quaternion or Matrix entry by entry."""
+    if isinstance(side, sp.Derivative) and isinstance(side.expr, (Quaternion, sp.MatrixBase)):
+        inner, variables = side.expr, side.variable_count
+        if isinstance(inner, Quaternion):
+            return Quaternion(*(sp.Derivative(c, *variables).doit() for c in (inner.a, inner.b, inner.c, inner.d)))
+        return inner.applyfunc(lambda c: sp.Derivative(c, *variables).doit())
+    if isinstance(side, Quaternion):
+        return Quaternion(*(_differentiated(c) for c in (side.a, side.b, side.c, side.d)))
+    if isinstance(side, sp.MatrixBase):
+        return side.applyfunc(_differentiated)
+    if isinstance(side, sp.Basic):
+        return side.replace(lambda e: isinstance(e, sp.Derivative), lambda e: e.doit())
+    return side
+
+
+def _check_defined(
+    side: sp.Matrix,
+    units: list[tuple[sp.Symbol, ...]],
+    name: str,
+    nonnegative: Iterable[sp.Expr] = (),
+    constraints: Iterable[sp.Expr] = (),
+) -> None:
     """Raise ValueError if a denominator of ``side`` is zero wherever the constraints hold.
 
     Such a side is defined nowhere, so "equal wherever both sides are defined" would hold
@@ -239,7 +293,7 @@ def _check_defined(side: sp.Matrix, units: list[tuple[sp.Symbol, ...]], name: st
         bases = {p.base for p in powers if p.exp.is_negative} - seen
         seen |= bases  # each denominator once, however many entries share it
         for base in bases:
-            if _algebraically_zero(base, units):
+            if _algebraically_zero(base, units, nonnegative, constraints):
                 raise ValueError(
                     f"{name} is undefined everywhere: its denominator {_shown(base)} is zero "
                     "for all values satisfying the constraints"
@@ -251,8 +305,13 @@ def _shown(expr: sp.Expr) -> sp.Expr:
     return expr.xreplace({d: sp.Symbol(d.name) for d in expr.atoms(sp.Dummy)})
 
 
-def _algebraically_zero_all(pairs: list[tuple[sp.Expr, sp.Expr]], units: list[tuple[sp.Symbol, ...]]) -> bool:
-    return all(_algebraically_zero(a - b, units) for a, b in pairs)
+def _algebraically_zero_all(
+    pairs: list[tuple[sp.Expr, sp.Expr]],
+    units: list[tuple[sp.Symbol, ...]],
+    nonnegative: Iterable[sp.Expr] = (),
+    constraints: Iterable[sp.Expr] = (),
+) -> bool:
+    return all(_algebraically_zero(a - b, units, nonnegative, constraints) for a, b in pairs)
 
 
 # --- step 1: exact decision ------------------------------------------------------------------
@@ -384,20 +443,37 @@ def _linear_part(arg: sp.Expr, angles: set[sp.Symbol]) -> tuple[dict[sp.Expr, sp
     return coeffs, constant
 
 
-def _algebraically_zero(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> bool:
-    """Decide whether ``diff`` vanishes under the trig, i and unit-vector relations."""
+def _algebraically_zero(
+    diff: sp.Expr,
+    units: list[tuple[sp.Symbol, ...]],
+    nonnegative: Iterable[sp.Expr] = (),
+    constraints: Iterable[sp.Expr] = (),
+) -> bool:
+    """Decide whether ``diff`` vanishes under the trig, i, unit-vector, root and caller's relations."""
     try:
-        return _normal_form(diff, units) == 0
+        return _normal_form(diff, units, nonnegative, constraints) == 0
     except (sp.PolynomialError, sp.polys.polyerrors.GeneratorsError):
         return False  # an expression the polynomial algebra cannot represent: not proved
 
 
-def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
-    """Return the remainder of the numerator of ``diff`` modulo all relations (0 iff an identity)."""
-    diff = _to_sin_cos(_reduce_radicands(sp.sympify(diff), units))
+def _normal_form(
+    diff: sp.Expr,
+    units: list[tuple[sp.Symbol, ...]],
+    nonnegative: Iterable[sp.Expr] = (),
+    constraints: Iterable[sp.Expr] = (),
+) -> sp.Expr:
+    """Return the remainder of the numerator of ``diff`` modulo all relations (0 iff an identity).
+
+    ``nonnegative`` and ``constraints`` (expressions assumed ``>= 0`` and ``= 0``) go through the
+    same rewriting as ``diff``, so that their angles, roots and absolute values are the same
+    variables.
+    """
+    nonnegative, constraints = tuple(nonnegative), tuple(constraints)
+    whole = _to_sin_cos(_reduce_radicands(sp.Tuple(sp.sympify(diff), *nonnegative, *constraints), units))
     unit_symbols = {s for comps in units for s in comps}
-    angles = diff.free_symbols - unit_symbols
-    trig = diff.atoms(sp.sin, sp.cos)
+    angles = whole.free_symbols - unit_symbols
+    trig = whole.atoms(sp.sin, sp.cos)
+    real = set(whole.free_symbols)  # the caller's symbols are real
 
     # base angles: theta = L * phi with L the lcm of the denominators of theta's coefficients,
     # so that every argument is an integer combination of base angles plus a constant
@@ -415,12 +491,14 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
     relations = _Relations()
     cos_sin: dict[sp.Expr, tuple[sp.Symbol, sp.Symbol]] = {}
 
-    def pair(angle: sp.Expr) -> tuple[sp.Symbol, sp.Symbol]:
+    def pair(angle: sp.Expr, is_real: bool = True) -> tuple[sp.Symbol, sp.Symbol]:
         """The variables (C, S) standing for cos and sin of ``angle``, with C^2 + S^2 = 1."""
         if angle not in cos_sin:
             c, s = sp.Dummy("C"), sp.Dummy("S")
             relations.add(c, (s,), c**2 + s**2 - 1)
             cos_sin[angle] = (c, s)
+            if is_real:
+                real.update((c, s))
         return cos_sin[angle]
 
     def multiples(f: sp.Expr) -> tuple[list[tuple[int, sp.Symbol]], sp.Expr]:
@@ -430,7 +508,7 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
             terms = [(int(c * scale[sym]), base[sym]) for sym, c in part[0].items() if c != 0]
             if all(abs(n) <= _MAX_MULTIPLE for n, _ in terms):
                 return terms, part[1]
-        angle = opaque.setdefault(f.args[0], sp.Dummy("angle", real=True))
+        angle = opaque.setdefault(f.args[0], sp.Dummy("angle"))
         return [(1, angle)], sp.Integer(0)
 
     def expand(f: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
@@ -443,7 +521,7 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
         terms, constant = multiples(f)
         cos_total, sin_total = sp.Integer(1), sp.Integer(0)
         for n, phi in terms:
-            c, s = pair(phi)
+            c, s = pair(phi, bool(phi in base.values() or f.args[0].is_extended_real))
             m = abs(n)
             cos_n = sp.chebyshevt_poly(m, c)
             sin_n = s * sp.chebyshevu_poly(m - 1, c) * (1 if n > 0 else -1)
@@ -451,18 +529,40 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
         if constant != 0:
             cos_c, sin_c = sp.cos(constant), sp.sin(constant)
             if cos_c.atoms(sp.cos, sp.sin) or sin_c.atoms(sp.cos, sp.sin):
-                cos_c, sin_c = pair(constant)  # sin(1), cos(1): unknowns with their own relation
+                cos_c, sin_c = pair(constant, bool(constant.is_extended_real))  # sin(1): an unknown
             cos_total, sin_total = cos_total * cos_c - sin_total * sin_c, sin_total * cos_c + cos_total * sin_c
         return cos_total, sin_total
 
-    expr = diff.xreplace({f: expand(f)[0 if f.func is sp.cos else 1] for f in trig})
+    whole = whole.xreplace({f: expand(f)[0 if f.func is sp.cos else 1] for f in trig})
 
     imaginary = sp.Dummy("i")
     relations.add(imaginary, (), imaginary**2 + 1)
-    expr = expr.xreplace({sp.I: imaginary})
+    whole = whole.xreplace({sp.I: imaginary})
     for comps in units:
         relations.unit(comps)
 
+    # roots and absolute values: new variables with relations (see rotors._radicals)
+    radicals = Radicals(relations, lambda e: _is_zero_modulo(e, relations), relations.remainder, real)
+    expr, assumed, zeros = whole[0], whole[1:1 + len(nonnegative)], whole[1 + len(nonnegative):]
+    for zero in zeros:
+        numerator = sp.fraction(sp.together(radicals.eliminate(zero)))[0]
+        relations.constraint(sp.expand(numerator))
+    for m in assumed:
+        radicals.declare_nonnegative(radicals.eliminate(m))
+    expr = radicals.eliminate(expr)
+    return _remainder_of(expr, relations)
+
+
+def _is_zero_modulo(expr: sp.Expr, relations: _Relations) -> bool:
+    """Whether ``expr`` (in the checker's variables) reduces to zero; what cannot be read is not."""
+    try:
+        return _remainder_of(expr, relations) == 0
+    except (sp.PolynomialError, sp.polys.polyerrors.GeneratorsError):
+        return False
+
+
+def _remainder_of(expr: sp.Expr, relations: _Relations) -> sp.Expr:
+    """The remainder of the numerator of ``expr`` modulo ``relations``, with constants decided."""
     expr = _reduce_denominators(expr, relations)
     fast = _reduced_numerator(expr, relations)
     if fast is not None:
@@ -535,22 +635,33 @@ def _constant_is_zero(value: sp.Expr) -> bool:
 
 
 def _numerically_equal(
-    pairs: list[tuple[sp.Expr, sp.Expr]], units: list[tuple[sp.Symbol, ...]], digits: int = _DIGITS
+    pairs: list[tuple[sp.Expr, sp.Expr]],
+    units: list[tuple[sp.Symbol, ...]],
+    digits: int = _DIGITS,
+    nonnegative: Iterable[sp.Expr] = (),
 ) -> bool:
-    """Compare both sides at random real points (unit vectors on the sphere), to ``digits - 20`` digits."""
+    """Compare both sides at random real points (unit vectors on the sphere), to ``digits - 20`` digits.
+
+    With ``nonnegative`` expressions, points where one of them is negative (or not real) are
+    skipped, up to ``_MAX_DRAWS`` draws: the identity is claimed only where they are ``>= 0``.
+    """
+    conditions = list(nonnegative)
     unit_symbols = [s for comps in units for s in comps]
-    free = set().union(*(a.free_symbols | b.free_symbols for a, b in pairs))
+    free = set().union(*(a.free_symbols | b.free_symbols for a, b in pairs), *(c.free_symbols for c in conditions))
     plain = sorted(free - set(unit_symbols), key=str)
     symbols = plain + unit_symbols
     rng = random.Random(20180126)
-    flat = [side for pair in pairs for side in pair]
+    flat = [side for pair in pairs for side in pair] + conditions
     with mpmath.workdps(digits):
         tolerance = mpmath.mpf(10) ** (20 - digits)
         try:
             func = sp.lambdify(symbols, flat, modules="mpmath", cse=True)
         except Exception as exc:  # a construct that has no numerical meaning to mpmath
             raise ValueError(f"the identity cannot be evaluated numerically: {exc}") from exc
-        for _ in range(_SAMPLES):
+        accepted = 0
+        for _ in range(_MAX_DRAWS if conditions else _SAMPLES):
+            if accepted == _SAMPLES:
+                break
             values = {s: mpmath.mpf(rng.uniform(-2.0, 2.0)) for s in plain}
             for comps in units:
                 raw = [mpmath.mpf(rng.gauss(0.0, 1.0)) for _ in comps]
@@ -562,6 +673,11 @@ def _numerically_equal(
                 continue  # a pole of either side: this point says nothing
             except (NameError, TypeError, AttributeError) as exc:
                 raise ValueError(f"the identity cannot be evaluated numerically: {exc}") from exc
+            if conditions:
+                checks, results = results[len(results) - len(conditions):], results[: len(results) - len(conditions)]
+                if any(isinstance(c, mpmath.mpc) and c.imag != 0 or mpmath.re(c) < 0 for c in checks):
+                    continue  # outside the region the caller assumes
+            accepted += 1
             for a, b in zip(results[::2], results[1::2]):
                 if abs(a - b) > tolerance * (1 + max(abs(a), abs(b))):
                     return False

@@ -1,0 +1,137 @@
+r"""Roots and absolute values as new variables with polynomial relations, for :mod:`rotors.symbolic`.
+
+A fractional power :math:`B^{p/q}` of a non-constant :math:`B = N/D` becomes :math:`r^p` with a new
+variable :math:`r` and the relation :math:`r^q D - N = 0`; an absolute value :math:`|e|` of a real
+:math:`e = N/D` becomes a new variable :math:`A` with :math:`A^2 D^2 - N^2 = 0`. Both relations
+hold for the principal value at every point where the expression is defined, so every identity
+proved with them is true; what they do not carry is the sign (:math:`r \ge 0`, :math:`A \ge 0`),
+so identities that need it are proved only through the caller's ``nonnegative`` expressions: if
+:math:`B \equiv M^q` (or :math:`e \equiv \pm M`) modulo the relations for a declared
+:math:`M \ge 0`, the root (or the absolute value) is :math:`M` itself. A radicand that reduces to a
+constant is evaluated exactly, which is how :math:`\sqrt{s^2 + x^2 + y^2 + z^2}` becomes 1 for a
+unit quaternion.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+
+import sympy as sp
+
+
+class Radicals:
+    """Replace roots and absolute values, innermost first, by variables recorded in ``relations``.
+
+    Parameters
+    ----------
+    relations
+        The checker's ``_Relations``; a new variable's relation is added in front of the lex
+        order, so its leading term is a power of the new variable.
+    is_zero
+        Decides (soundly) whether an expression in the variables vanishes modulo the relations.
+    remainder
+        The remainder of a polynomial modulo the relations (the canonical form used as a key).
+    real
+        Variables known to take real values.
+    """
+
+    def __init__(
+        self,
+        relations: object,
+        is_zero: Callable[[sp.Expr], bool],
+        remainder: Callable[[sp.Expr], sp.Expr],
+        real: Iterable[sp.Symbol],
+    ) -> None:
+        self.relations = relations
+        self.is_zero = is_zero
+        self.remainder = remainder
+        self.real = set(real)
+        self.nonnegative: list[sp.Expr] = []
+        self._roots: dict[tuple[sp.Expr, sp.Expr, int], sp.Symbol] = {}
+        self._absolutes: dict[tuple[sp.Expr, sp.Expr], sp.Symbol] = {}
+        self._memo: dict[sp.Expr, sp.Expr] = {}
+
+    def declare_nonnegative(self, expr: sp.Expr) -> None:
+        """Record an expression (in the variables, already eliminated) assumed to be ``>= 0``."""
+        self.nonnegative.append(expr)
+
+    def eliminate(self, expr: sp.Expr) -> sp.Expr:
+        """``expr`` with every non-constant fractional power and absolute value replaced."""
+        if expr in self._memo:
+            return self._memo[expr]
+        if not expr.args or not expr.free_symbols:
+            result = expr
+        else:
+            args = [self.eliminate(a) for a in expr.args]
+            if isinstance(expr, sp.Abs):  # |ab| = |a||b| for all complex a, b
+                result = sp.Mul(*(self._absolute(f) for f in sp.Mul.make_args(args[0])))
+            elif expr.is_Pow and expr.exp.is_Rational and not expr.exp.is_Integer:
+                result = self._split_root(args[0], expr.exp)
+            elif args != list(expr.args):
+                result = expr.func(*args)
+            else:
+                result = expr
+        self._memo[expr] = result
+        return result
+
+    def _parts(self, expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+        numerator, denominator = sp.fraction(sp.together(expr))
+        return self.remainder(sp.expand(numerator)), self.remainder(sp.expand(denominator))
+
+    def _split_root(self, base: sp.Expr, exponent: sp.Rational) -> sp.Expr:
+        """``(M z)**e = M**e z**e`` for each factor ``M`` declared nonnegative (principal powers)."""
+        kept, split = [], []
+        for factor in sp.Mul.make_args(base):
+            known = factor.free_symbols and any(self.is_zero(factor - m) for m in self.nonnegative)
+            (split if known else kept).append(factor)
+        return sp.Mul(*(self._root(f, exponent) for f in split), self._root(sp.Mul(*kept), exponent))
+
+    def _root(self, base: sp.Expr, exponent: sp.Rational) -> sp.Expr:
+        p, q = int(exponent.p), int(exponent.q)
+        numerator, denominator = self._parts(base)
+        if denominator == 0:  # undefined wherever the relations hold: leave it opaque
+            return sp.Pow(base, exponent)
+        if not (numerator.free_symbols or denominator.free_symbols):
+            return sp.Pow(numerator / denominator, exponent)  # a constant, evaluated exactly
+        for m in self.nonnegative:  # B = M**q with M >= 0: the principal root is M
+            if self.is_zero(numerator / denominator - m**q):
+                return m**p
+        key = (numerator, denominator, q)
+        if key not in self._roots:
+            r = sp.Dummy("r")
+            self.relations.add(r, (), sp.expand(r**q * denominator - numerator), front=True)
+            self._roots[key] = r
+        return self._roots[key] ** p
+
+    def _absolute(self, arg: sp.Expr) -> sp.Expr:
+        numerator, denominator = self._parts(arg)
+        if denominator == 0:
+            return sp.Abs(arg)
+        if not (numerator.free_symbols or denominator.free_symbols):
+            return sp.Abs(numerator / denominator)
+        value = numerator / denominator
+        for m in self.nonnegative:  # e = +-M with M >= 0: |e| = M
+            if self.is_zero(value - m) or self.is_zero(value + m):
+                return m
+        if not self._is_real(numerator) or not self._is_real(denominator):
+            return sp.Abs(arg)  # |z| of a complex z is not sqrt(z**2): an unknown of its own
+        for key in ((numerator, denominator), (sp.expand(-numerator), denominator)):
+            if key in self._absolutes:
+                return self._absolutes[key]
+        a = sp.Dummy("A")
+        self.relations.add(a, (), sp.expand(a**2 * denominator**2 - numerator**2), front=True)
+        self.real.add(a)
+        self._absolutes[(numerator, denominator)] = a
+        return a
+
+    def _is_real(self, poly: sp.Expr) -> bool:
+        """True if ``poly`` is a polynomial with rational coefficients in variables known to be real."""
+        symbols = sorted(poly.free_symbols, key=str)
+        if not symbols:
+            return bool(poly.is_Rational)
+        if not poly.free_symbols <= self.real:
+            return False
+        try:
+            return sp.Poly(poly, *symbols).domain in (sp.ZZ, sp.QQ)
+        except sp.PolynomialError:
+            return False
