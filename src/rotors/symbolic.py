@@ -365,6 +365,8 @@ class _Relations:
                 not any(x and y for x, y in zip(m, n)) for i, m in enumerate(leads) for n in leads[i + 1:]
             )
             self._basis = self.polys if coprime else list(sp.groebner(self.polys, *gens, order="lex").exprs)
+            if any(not g.free_symbols for g in self._basis):  # 1 is in the ideal
+                raise ValueError("the constraints contradict each other: no point satisfies them all")
         return self._basis
 
     def remainder(self, expr: sp.Expr) -> sp.Expr:
@@ -596,10 +598,11 @@ def _reduce_denominators(expr: sp.Expr, relations: _Relations) -> sp.Expr:
 def _poly_remainder(poly: sp.Expr, relations: _Relations) -> sp.Expr | None:
     """The remainder of the polynomial ``poly`` (rational coefficients), or None if it is not one."""
     gens = list(dict.fromkeys(relations.leading + relations.trailing + sorted(poly.free_symbols, key=str)))
+    relations_basis = relations.basis()
     try:
         ring = PolyRing(gens, sp.QQ, lex)
         element = ring.from_expr(poly)
-        basis = [ring.from_expr(g) for g in relations.basis()]
+        basis = [ring.from_expr(g) for g in relations_basis]
     except (ValueError, sp.polys.polyerrors.CoercionFailed):
         return None
     return element.rem(basis).as_expr() if basis else element.as_expr()
@@ -616,10 +619,11 @@ def _reduced_numerator(expr: sp.Expr, relations: _Relations) -> sp.Expr | None:
     gens = list(dict.fromkeys(relations.leading + relations.trailing + sorted(expr.free_symbols, key=str)))
     if not gens:
         return None
+    relations_basis = relations.basis()
     try:
         field = FracField(gens, sp.QQ, lex)
         numerator = field.from_expr(expr).numer
-        basis = [field.ring.from_expr(g) for g in relations.basis()]
+        basis = [field.ring.from_expr(g) for g in relations_basis]
     except (ValueError, sp.polys.polyerrors.CoercionFailed):
         return None
     return numerator.rem(basis).as_expr() if basis else numerator.as_expr()
@@ -681,4 +685,9 @@ def _numerically_equal(
             for a, b in zip(results[::2], results[1::2]):
                 if abs(a - b) > tolerance * (1 + max(abs(a), abs(b))):
                     return False
+    if conditions and not accepted:
+        raise ValueError(
+            f"nonnegative: no point in {_MAX_DRAWS} draws makes every expression >= 0; "
+            "an assumption that (almost) nothing satisfies would make any identity true"
+        )
     return True
