@@ -31,9 +31,9 @@ def main() -> None:
     records: list[tuple[float, str, bool]] = []
     original = symbolic.is_identity
     for path in chapters():
-        def timed(lhs, rhs, *, unit=(), _chapter=path.stem):
+        def timed(lhs, rhs, *, _chapter=path.stem, **options):
             start = time.perf_counter()
-            verdict = original(lhs, rhs, unit=unit)
+            verdict = original(lhs, rhs, **options)
             records.append((time.perf_counter() - start, _chapter, verdict))
             return verdict
 
@@ -55,5 +55,44 @@ def main() -> None:
     print(f"slowest {records[0][0]:.3f} s, total {sum(r[0] for r in records):.3f} s" if records else "no proofs found")
 
 
+def kind(lhs, rhs, options: dict) -> str:
+    """The capability a checker case exercises, for the per-kind report."""
+    import sympy as sp
+
+    sides = [e for side in (lhs, rhs) for e in (side if isinstance(side, sp.MatrixBase) else [side])]
+    if options.get("differentiate"):
+        return "derivative"
+    if options.get("constraints"):
+        return "constraint"
+    if any(isinstance(side, sp.MatrixBase) and side.shape == (3, 3) for side in (lhs, rhs)):
+        return "3x3 matrix"
+    if any(isinstance(e, sp.Basic) and (e.has(sp.Abs) or any(not p.exp.is_Integer for p in e.atoms(sp.Pow))) for e in sides):
+        return "root, |x|"
+    return "polynomial, trig"
+
+
+def checker_cases() -> None:
+    """Time the checker's own Part II cases (tests/test_symbolic_part2.py): slowest per kind."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("part2", ROOT / "tests" / "test_symbolic_part2.py")
+    cases = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(cases)
+    slowest: dict[tuple[str, str], tuple[float, str]] = {}
+    for group in ("TRUE", "FALSE", "BEYOND_DIGITS"):
+        for name, lhs, rhs, options in getattr(cases, group):
+            start = time.perf_counter()
+            symbolic.is_identity(lhs, rhs, **options)
+            seconds = time.perf_counter() - start
+            key = (kind(lhs, rhs, options), group)
+            if seconds > slowest.get(key, (0.0, ""))[0]:
+                slowest[key] = (seconds, name)
+    print("checker cases (tests/test_symbolic_part2.py), slowest per kind and group:")
+    for (what, group), (seconds, name) in sorted(slowest.items()):
+        flag = "ok" if seconds <= BUDGET else "OVER BUDGET"
+        print(f"  {what:13} {group:13} {seconds * 1e3:8.1f} ms  {name}  [{flag}]")
+
+
 if __name__ == "__main__":
     main()
+    checker_cases()

@@ -7,37 +7,66 @@ on sampling alone. A call runs in three steps, in this order:
 0. **Refusals.** Sides that are not expressions, or that contain conditions, infinities or
    undefined functions, raise ``ValueError``; so does a side with a denominator that is zero
    wherever the constraints hold, such as :math:`(1 - \cos^2 x - \sin^2 x)/(\sin^2 x + \cos^2 x - 1)`.
-   Such a side is defined nowhere, and "equal wherever both sides are defined" would be vacuous.
+   Such a side is defined nowhere, and "equal wherever both sides are defined" would be vacuous;
+   for the same reason ``constraints`` that contradict each other are refused. Unevaluated
+   ``Integral``, ``Sum``, ... are refused, and so is a ``Derivative`` unless
+   ``differentiate=True`` asks for it to be evaluated.
 1. **Numerically, at a few fixed points.** Both sides are evaluated by mpmath with 60 digits
    at three pseudo-random points (a fixed seed, so every run sees the same points; unit
    vectors are placed on the sphere). If they differ there by more than about :math:`10^{-40}`
    (relative), the points are evaluated again with 400 digits, for identities whose terms
    cancel beyond 40 digits such as :math:`(x + 10^{30})^2 - 10^{60}`; a difference that
-   remains means ``False`` at once, without the algebra.
-2. **Exactly, by algebra.** Trigonometric functions of symbolic angles are expanded into sines
-   and cosines of a few base angles, each ``cos`` and ``sin`` becomes a variable :math:`C, S`
-   with :math:`C^2 + S^2 = 1`, the imaginary unit becomes a variable with :math:`i^2 = -1`, and
-   each unit vector :math:`(k_1, \dots, k_n)` gets :math:`k_1^2 + \dots + k_n^2 = 1` (which also
-   reduces square roots such as :math:`\sqrt{\mathbf{k}\cdot\mathbf{k}}` to 1). The numerator of
-   the difference of the two sides is then a polynomial, reduced modulo these relations. Their
-   leading terms :math:`C^2, i^2, k_1^2` are pairwise coprime, so the relations already form a
-   Gröbner basis: the remainder is a normal form, zero exactly when the difference vanishes for
-   all real values satisfying the constraints. Only a zero remainder gives ``True``.
+   remains means ``False`` at once, without the algebra. With ``nonnegative`` expressions,
+   points where one of them is negative are skipped (a ``ValueError`` if 100 draws find none);
+   with ``constraints``, which random points do not satisfy, this step is skipped.
+2. **Exactly, by algebra.** Each side is rewritten as a rational function of variables tied by
+   polynomial relations, and the numerator of the difference is reduced modulo them:
+
+   - ``sin`` and ``cos`` of an argument that is a polynomial with rational coefficients in the
+     symbols (``t*Omega``, ``(1 - t)*Omega``, ``w*t/2``) are expanded by the angle-sum and
+     Chebyshev formulas into sines and cosines of base angles, one for each monomial
+     (``Omega`` and ``t*Omega`` for slerp), scaled so that every argument is an integer
+     combination of them plus a constant; each base angle's ``cos`` and ``sin`` become
+     variables :math:`C, S` with :math:`C^2 + S^2 = 1`. Any other argument (one with a unit
+     vector's component, an irrational coefficient, a multiple beyond 64) is an angle of its
+     own, with only :math:`C^2 + S^2 = 1`;
+   - the imaginary unit becomes a variable with :math:`i^2 = -1`, each unit vector
+     :math:`(k_1, \dots, k_n)` gets :math:`k_1^2 + \dots + k_n^2 = 1`;
+   - a fractional power :math:`B^{p/q}` of a non-constant :math:`B = N/D` becomes :math:`r^p`
+     with :math:`r^q D = N`, and :math:`|e|` of a real :math:`e = N/D` becomes :math:`A` with
+     :math:`A^2 D^2 = N^2` (:math:`|ab| = |a||b|` first). These relations hold for the
+     principal values, but they do not know the sign of :math:`r` or :math:`A`: a radicand or
+     an argument that reduces to a constant is evaluated exactly (so
+     :math:`\sqrt{s^2 + x^2 + y^2 + z^2}` is 1 for a unit quaternion), and one that reduces to
+     :math:`M^q` or :math:`\pm M` for an expression :math:`M` the caller declares
+     ``nonnegative`` is replaced by :math:`M` (roots of declared factors are split off);
+   - the caller's ``constraints`` are relations of their own.
+
+   The relations the checker makes have pairwise coprime leading terms in lex order
+   (:math:`C^2, i^2, k_1^2, r^q`, ...), so they already form a Gröbner basis; when one does not
+   (a root with a non-constant denominator, a caller's constraint) a Gröbner basis is computed
+   with ``sympy.groebner``. The remainder is then a normal form, zero exactly when the
+   numerator is in the ideal of the relations. Only a zero remainder gives ``True``.
+   Unevaluated derivatives are refused, or evaluated first with ``differentiate=True``.
 
 What the answers mean:
 
-- ``True``: the two sides are equal at every real point (satisfying the constraints) where both
-  are defined. This is a proof, whatever the expressions.
+- ``True``: the two sides are equal at every real point where both are defined and the
+  constraints hold (unit vectors, ``constraints``, and the ``nonnegative`` expressions
+  :math:`\ge 0`). This is a proof, whatever the expressions.
 - ``False`` is a decision (the identity fails somewhere) for polynomials and quotients of
-  polynomials in the symbols, ``i``, and ``sin``/``cos`` of rational combinations of the angle
-  symbols, plus constants such as :math:`\pi/6` whose sine and cosine sympy evaluates exactly;
-  ``tan``, ``cot``, ``sec``, ``csc``, ``exp(i·)`` and hyperbolic functions are first rewritten
-  into that form. Outside this class ``False`` only means "not proved": other functions
-  (``exp`` of a real argument, ``sqrt`` of a non-constant, ``Abs``, ...) are treated as
-  independent unknowns, and ``sin``/``cos`` of an argument that is not such a combination
-  (``sin(a*b)``, ``sin(1)``) as a pair with only :math:`C^2 + S^2 = 1` between them, so :math:`\sqrt{1 - \sin^2 x}` against
-  :math:`|\cos x|`, a true identity, gives ``False``. A numerical constant that sympy cannot
-  show to be zero counts as nonzero, for the same reason.
+  polynomials in the symbols, ``i``, and ``sin``/``cos`` of polynomial arguments with rational
+  coefficients in the symbols that are not unit-vector components, plus constants such as
+  :math:`\pi/6` whose sine and cosine sympy evaluates exactly; ``tan``, ``cot``, ``sec``,
+  ``csc``, ``exp(i·)`` and hyperbolic functions are first rewritten into that form, and
+  ``differentiate=True`` evaluates derivatives into it. Outside this class ``False`` only
+  means "not proved": roots and absolute values (whose relations do not carry their sign, so
+  :math:`\sqrt{1 - \sin^2 x}` against :math:`|\cos x|`, a true identity, gives ``False``
+  unless ``nonnegative=[cos(x)]``), other functions (``exp`` of a real argument, ...) treated
+  as independent unknowns, sines of other arguments (``sin(1)``, ``sin(k_x)``), and any call
+  with ``nonnegative`` or ``constraints`` (the ideal's points are complex, so :math:`x^2 = 1`
+  is not proved from :math:`x^3 = 1`). A numerical constant that sympy cannot show to be zero
+  counts as nonzero, for the same reason.
 """
 
 from __future__ import annotations
@@ -51,11 +80,11 @@ import mpmath
 import sympy as sp
 from sympy.algebras.quaternion import Quaternion
 from sympy.core.function import AppliedUndef
-from sympy.polys.fields import FracField
-from sympy.polys.orderings import lex
-from sympy.polys.rings import PolyRing
 
 from ._radicals import Radicals
+from ._relations import Relations as _Relations
+from ._relations import reduce_denominators as _reduce_denominators
+from ._relations import reduced_numerator as _reduced_numerator
 
 __all__ = ["is_identity", "vector", "quaternion"]
 
@@ -176,25 +205,46 @@ def is_identity(
     unit : iterable of sympy column matrices or Quaternions of symbols
         Vectors constrained to unit length, :math:`k_x^2 + k_y^2 + k_z^2 = 1` for a 3-vector
         (or the four components of a unit quaternion).
+    nonnegative : iterable of sympy expressions
+        Expressions assumed :math:`\ge 0`, such as ``x`` or ``cos(theta/2)``. Under them
+        :math:`\sqrt{M^2} = M` and :math:`|M| = |-M| = M` for each declared :math:`M` (also when
+        the radicand or the argument equals :math:`M^2` or :math:`\pm M` only modulo the other
+        relations, as :math:`1 - \sin^2 x = \cos^2 x`), and
+        :math:`\sqrt{M z} = \sqrt{M}\sqrt{z}`. ``True`` then means "equal wherever both sides
+        are defined and these expressions are :math:`\ge 0`"; the sample points are drawn there.
+    constraints : iterable of sympy expressions or ``Eq``
+        Relations assumed to hold, each an expression equal to zero or ``Eq(a, b)``, such as
+        ``Eq(p.dot(q), cos(Omega))``. ``True`` then means "equal at every real point where the
+        constraints hold"; the numerical step is skipped (random points do not satisfy them)
+        and a Gröbner basis of all relations is computed.
+    differentiate : bool
+        Evaluate every ``Derivative`` in the sides first (sympy's ``doit``; a derivative of a
+        Quaternion or Matrix entry by entry), so that ``Derivative(q, t)`` can be compared with
+        :math:`\tfrac12 q\,\omega`. Without it an unevaluated derivative is refused.
 
     Returns
     -------
     bool
-        ``True`` if the identity holds at every real point where both sides are defined (an
-        exact proof, for any expressions). ``False`` if it fails somewhere, which is decided for
-        polynomials and quotients of polynomials in the symbols, ``i``, and sines and cosines of
-        rational combinations of the angles; outside that class (``sqrt`` of a non-constant,
-        ``Abs``, ``exp`` of a real argument, ...) ``False`` only means "not proved". The
-        numerical check at three fixed pseudo-random points runs first, and a mismatch there
-        returns ``False`` without the algebra (see the module documentation).
+        ``True`` if the identity holds at every real point where both sides are defined and the
+        constraints hold (an exact proof, for any expressions). ``False`` if it fails
+        somewhere, which is decided for polynomials and quotients of polynomials in the
+        symbols, ``i``, and sines and cosines of polynomial arguments with rational
+        coefficients (``t*Omega``, ``(1 - t)*Omega``); outside that class (roots, absolute
+        values, ``exp`` of a real argument, and any call with ``nonnegative`` or
+        ``constraints``) ``False`` only means "not proved". The numerical check at three fixed
+        pseudo-random points runs first, and a mismatch there returns ``False`` without the
+        algebra (see the module documentation).
 
     Raises
     ------
     ValueError
         If the sides have different shapes, are not sympy expressions, contain conditions,
-        undefined functions, infinities or NaN, symbols with assumptions other than real, or a
-        unit vector is not made of distinct symbols; or if a side is undefined everywhere,
-        because one of its denominators is zero for all values that satisfy the constraints.
+        undefined functions, infinities, NaN or unevaluated derivatives (without
+        ``differentiate``), symbols with assumptions other than real, or a unit vector is not
+        made of distinct symbols; if a side is undefined everywhere, because one of its
+        denominators is zero for all values that satisfy the constraints; if an entry of
+        ``nonnegative`` or ``constraints`` is not a scalar, the constraints contradict each
+        other, or no sample point makes every ``nonnegative`` expression :math:`\ge 0`.
 
     Examples
     --------
@@ -215,6 +265,18 @@ def is_identity(
     True
     >>> symbolic.is_identity(sp.sqrt(1 - sp.sin(x)**2), sp.Abs(sp.cos(x)))  # true, not proved
     False
+    >>> symbolic.is_identity(sp.sqrt(1 - sp.sin(x)**2), sp.cos(x), nonnegative=[sp.cos(x)])
+    True
+
+    Sines of products, as in slerp, and derivatives:
+
+    >>> t, w = sp.symbols("t Omega", real=True)
+    >>> symbolic.is_identity(sp.sin((1 - t) * w), sp.sin(w) * sp.cos(t * w) - sp.cos(w) * sp.sin(t * w))
+    True
+    >>> symbolic.is_identity(sp.Derivative(sp.sin(t * w), t), w * sp.cos(t * w), differentiate=True)
+    True
+    >>> symbolic.is_identity(x**2, 1, constraints=[sp.Eq(x, -1)])
+    True
     """
     if differentiate:
         lhs, rhs = _differentiated(lhs), _differentiated(rhs)
@@ -315,71 +377,6 @@ def _algebraically_zero_all(
 
 
 # --- step 1: exact decision ------------------------------------------------------------------
-
-
-class _Relations:
-    """Polynomial relations ``leading**n + ... = 0`` in fresh or given variables, with their order.
-
-    The variables are ordered for lex order: the leading variable of each relation first (newer
-    radicals before everything they are built from), then the rest. The relations the checker
-    makes have pairwise coprime leading terms (:math:`C^2, i^2, k_1^2, r^2, ...`) and so form a
-    Gröbner basis as they stand; when a relation breaks that (a radical with a denominator, a
-    caller's constraint), :meth:`basis` computes a true Gröbner basis with ``sympy.groebner``.
-    """
-
-    def __init__(self) -> None:
-        self.polys: list[sp.Expr] = []
-        self.leading: list[sp.Symbol] = []
-        self.trailing: list[sp.Symbol] = []
-        self._basis: list[sp.Expr] | None = None
-
-    def add(self, leading: sp.Symbol, trailing: tuple[sp.Symbol, ...], poly: sp.Expr, *, front: bool = False) -> None:
-        self.polys.append(poly)
-        if front:
-            self.leading.insert(0, leading)
-        else:
-            self.leading.append(leading)
-        self.trailing.extend(trailing)
-        self._basis = None
-
-    def unit(self, comps: tuple[sp.Symbol, ...]) -> None:
-        self.add(comps[0], comps[1:], sum(c**2 for c in comps) - 1)
-
-    def constraint(self, poly: sp.Expr) -> None:
-        """A caller's relation ``poly = 0``, with no designated leading variable."""
-        self.polys.append(poly)
-        self.trailing.extend(sorted(poly.free_symbols, key=str))
-        self._basis = None
-
-    def gens(self, expr: sp.Expr) -> list[sp.Expr]:
-        """Generators for lex order: leading variables first, so each relation's leading term is a power."""
-        others = list(sp.Poly(expr).gens) if expr.free_symbols else []
-        return list(dict.fromkeys(self.leading + self.trailing + others))
-
-    def basis(self) -> list[sp.Expr]:
-        """The relations as a Gröbner basis for lex order in :meth:`gens`."""
-        if self._basis is None:
-            gens = self.gens(sp.Add(*self.polys))
-            leads = [sp.Poly(p, *gens).monoms(order="lex")[0] for p in self.polys]
-            coprime = all(
-                not any(x and y for x, y in zip(m, n)) for i, m in enumerate(leads) for n in leads[i + 1:]
-            )
-            self._basis = self.polys if coprime else list(sp.groebner(self.polys, *gens, order="lex").exprs)
-            if any(not g.free_symbols for g in self._basis):  # 1 is in the ideal
-                raise ValueError("the constraints contradict each other: no point satisfies them all")
-        return self._basis
-
-    def remainder(self, expr: sp.Expr) -> sp.Expr:
-        if not self.polys or not expr.free_symbols:
-            return expr
-        basis = self.basis()
-        gens = self.gens(expr)
-        try:  # sparse polynomial arithmetic over QQ: much faster than sympy expressions
-            ring = PolyRing(gens, sp.QQ, lex)
-            return ring.from_expr(expr).rem([ring.from_expr(g) for g in basis]).as_expr()
-        except (ValueError, sp.polys.polyerrors.CoercionFailed):  # irrational coefficients
-            _, rem = sp.reduced(expr, basis, *gens, order="lex")
-            return rem
 
 
 def _to_sin_cos(expr: sp.Expr) -> sp.Expr:
@@ -578,55 +575,6 @@ def _remainder_of(expr: sp.Expr, relations: _Relations) -> sp.Expr:
         return remainder
     coefficients = sp.Poly(remainder, *relations.gens(remainder)).coeffs()
     return sp.Integer(0) if all(_constant_is_zero(c) for c in coefficients) else remainder
-
-
-def _reduce_denominators(expr: sp.Expr, relations: _Relations) -> sp.Expr:
-    """Replace each polynomial denominator by its remainder modulo the relations.
-
-    The two agree wherever the relations hold, and a denominator such as :math:`|pq|^2` that
-    reduces to 1 for unit quaternions then costs nothing in the fraction arithmetic.
-    """
-    replacements = {}
-    for power in expr.atoms(sp.Pow):
-        if power.exp.is_Integer and power.exp < 0 and power.base.free_symbols:
-            base = _poly_remainder(power.base, relations)
-            if base is not None and base != 0:
-                replacements[power] = base**power.exp
-    return expr.xreplace(replacements) if replacements else expr
-
-
-def _poly_remainder(poly: sp.Expr, relations: _Relations) -> sp.Expr | None:
-    """The remainder of the polynomial ``poly`` (rational coefficients), or None if it is not one."""
-    gens = list(dict.fromkeys(relations.leading + relations.trailing + sorted(poly.free_symbols, key=str)))
-    relations_basis = relations.basis()
-    try:
-        ring = PolyRing(gens, sp.QQ, lex)
-        element = ring.from_expr(poly)
-        basis = [ring.from_expr(g) for g in relations_basis]
-    except (ValueError, sp.polys.polyerrors.CoercionFailed):
-        return None
-    return element.rem(basis).as_expr() if basis else element.as_expr()
-
-
-def _reduced_numerator(expr: sp.Expr, relations: _Relations) -> sp.Expr | None:
-    """The remainder of the numerator of ``expr``, by sparse arithmetic over QQ; None if that cannot represent it.
-
-    ``expr`` must be a rational function with rational coefficients of its free symbols (no
-    ``exp(x)``, no ``sqrt(2)``); the fraction is put over one denominator and cancelled by
-    sympy's polynomial field, without expanding sympy expressions, then the numerator is
-    divided by the Gröbner basis of the relations.
-    """
-    gens = list(dict.fromkeys(relations.leading + relations.trailing + sorted(expr.free_symbols, key=str)))
-    if not gens:
-        return None
-    relations_basis = relations.basis()
-    try:
-        field = FracField(gens, sp.QQ, lex)
-        numerator = field.from_expr(expr).numer
-        basis = [field.ring.from_expr(g) for g in relations_basis]
-    except (ValueError, sp.polys.polyerrors.CoercionFailed):
-        return None
-    return numerator.rem(basis).as_expr() if basis else numerator.as_expr()
 
 
 def _constant_is_zero(value: sp.Expr) -> bool:

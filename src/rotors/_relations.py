@@ -1,0 +1,133 @@
+r"""Polynomial relations and the reduction modulo them, for :mod:`rotors.symbolic`.
+
+The checker turns an identity into a polynomial (the numerator of the difference of its sides)
+in variables tied by relations such as :math:`C^2 + S^2 - 1 = 0`. The difference vanishes
+wherever the relations hold if its remainder modulo a Gröbner basis of the relations is zero.
+Arithmetic is done in sympy's sparse polynomial rings over QQ where the coefficients allow it,
+which is far faster than expanding sympy expressions.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+from sympy.polys.fields import FracField
+from sympy.polys.orderings import lex
+from sympy.polys.rings import PolyRing
+
+
+class Relations:
+    """Polynomial relations ``leading**n + ... = 0`` in fresh or given variables, with their order.
+
+    The variables are ordered for lex order: the leading variable of each relation first (newer
+    radicals before everything they are built from), then the rest. The relations the checker
+    makes have pairwise coprime leading terms (:math:`C^2, i^2, k_1^2, r^2, ...`) and so form a
+    Gröbner basis as they stand; when a relation breaks that (a radical with a denominator, a
+    caller's constraint), :meth:`basis` computes a true Gröbner basis with ``sympy.groebner``.
+    """
+
+    def __init__(self) -> None:
+        self.polys: list[sp.Expr] = []
+        self.leading: list[sp.Symbol] = []
+        self.trailing: list[sp.Symbol] = []
+        self._basis: list[sp.Expr] | None = None
+
+    def add(self, leading: sp.Symbol, trailing: tuple[sp.Symbol, ...], poly: sp.Expr, *, front: bool = False) -> None:
+        self.polys.append(poly)
+        if front:
+            self.leading.insert(0, leading)
+        else:
+            self.leading.append(leading)
+        self.trailing.extend(trailing)
+        self._basis = None
+
+    def unit(self, comps: tuple[sp.Symbol, ...]) -> None:
+        self.add(comps[0], comps[1:], sum(c**2 for c in comps) - 1)
+
+    def constraint(self, poly: sp.Expr) -> None:
+        """A caller's relation ``poly = 0``, with no designated leading variable."""
+        self.polys.append(poly)
+        self.trailing.extend(sorted(poly.free_symbols, key=str))
+        self._basis = None
+
+    def gens(self, expr: sp.Expr) -> list[sp.Expr]:
+        """Generators for lex order: leading variables first, so each relation's leading term is a power."""
+        others = list(sp.Poly(expr).gens) if expr.free_symbols else []
+        return list(dict.fromkeys(self.leading + self.trailing + others))
+
+    def basis(self) -> list[sp.Expr]:
+        """The relations as a Gröbner basis for lex order in :meth:`gens`."""
+        if self._basis is None:
+            gens = self.gens(sp.Add(*self.polys))
+            leads = [sp.Poly(p, *gens).monoms(order="lex")[0] for p in self.polys]
+            coprime = all(
+                not any(x and y for x, y in zip(m, n)) for i, m in enumerate(leads) for n in leads[i + 1:]
+            )
+            self._basis = self.polys if coprime else list(sp.groebner(self.polys, *gens, order="lex").exprs)
+            if any(not g.free_symbols for g in self._basis):  # 1 is in the ideal
+                raise ValueError("the constraints contradict each other: no point satisfies them all")
+        return self._basis
+
+    def remainder(self, expr: sp.Expr) -> sp.Expr:
+        if not self.polys or not expr.free_symbols:
+            return expr
+        basis = self.basis()
+        gens = self.gens(expr)
+        try:  # sparse polynomial arithmetic over QQ: much faster than sympy expressions
+            ring = PolyRing(gens, sp.QQ, lex)
+            return ring.from_expr(expr).rem([ring.from_expr(g) for g in basis]).as_expr()
+        except (ValueError, sp.polys.polyerrors.CoercionFailed):  # irrational coefficients
+            _, rem = sp.reduced(expr, basis, *gens, order="lex")
+            return rem
+
+
+def reduce_denominators(expr: sp.Expr, relations: Relations) -> sp.Expr:
+    """Replace each polynomial denominator by its remainder modulo the relations.
+
+    The two agree wherever the relations hold, and a denominator such as :math:`|pq|^2` that
+    reduces to 1 for unit quaternions then costs nothing in the fraction arithmetic.
+    """
+    replacements = {}
+    for power in expr.atoms(sp.Pow):
+        if power.exp.is_Integer and power.exp < 0 and power.base.free_symbols:
+            base = poly_remainder(power.base, relations)
+            if base is not None and base != 0:
+                replacements[power] = base**power.exp
+    return expr.xreplace(replacements) if replacements else expr
+
+
+def poly_remainder(poly: sp.Expr, relations: Relations) -> sp.Expr | None:
+    """The remainder of the polynomial ``poly`` (rational coefficients), or None if it is not one."""
+    gens = list(dict.fromkeys(relations.leading + relations.trailing + sorted(poly.free_symbols, key=str)))
+    relations_basis = relations.basis()
+    try:
+        ring = PolyRing(gens, sp.QQ, lex)
+        element = ring.from_expr(poly)
+        basis = [ring.from_expr(g) for g in relations_basis]
+    except (ValueError, sp.polys.polyerrors.CoercionFailed):
+        return None
+    return element.rem(basis).as_expr() if basis else element.as_expr()
+
+
+def reduced_numerator(expr: sp.Expr, relations: Relations) -> sp.Expr | None:
+    """The remainder of the numerator of ``expr``, by sparse arithmetic over QQ; None if that cannot represent it.
+
+    ``expr`` must be a rational function with rational coefficients of its free symbols (no
+    ``exp(x)``, no ``sqrt(2)``); the fraction is put over one denominator and cancelled by
+    sympy's polynomial field, without expanding sympy expressions, then the numerator is
+    divided by the Gröbner basis of the relations.
+    """
+    gens = list(dict.fromkeys(relations.leading + relations.trailing + sorted(expr.free_symbols, key=str)))
+    if not gens:
+        return None
+    relations_basis = relations.basis()
+    try:
+        field = FracField(gens, sp.QQ, lex)
+        ring = field.ring
+        try:  # a polynomial: no fractions, no gcd at every step
+            numerator = ring.from_expr(expr)
+        except ValueError:
+            numerator = field.from_expr(expr).numer
+        basis = [ring.from_expr(g) for g in relations_basis]
+    except (ValueError, sp.polys.polyerrors.CoercionFailed):
+        return None
+    return numerator.rem(basis).as_expr() if basis else numerator.as_expr()
