@@ -9,6 +9,8 @@ which is far faster than expanding sympy expressions.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import sympy as sp
 from sympy.polys.fields import FracField
 from sympy.polys.orderings import lex
@@ -57,12 +59,7 @@ class Relations:
     def basis(self) -> list[sp.Expr]:
         """The relations as a Gröbner basis for lex order in :meth:`gens`."""
         if self._basis is None:
-            gens = self.gens(sp.Add(*self.polys))
-            leads = [sp.Poly(p, *gens).monoms(order="lex")[0] for p in self.polys]
-            coprime = all(
-                not any(x and y for x, y in zip(m, n)) for i, m in enumerate(leads) for n in leads[i + 1:]
-            )
-            self._basis = self.polys if coprime else list(sp.groebner(self.polys, *gens, order="lex").exprs)
+            self._basis = list(_groebner(tuple(self.polys), tuple(self.gens(sp.Add(*self.polys)))))
             if any(not g.free_symbols for g in self._basis):  # 1 is in the ideal
                 raise ValueError("the constraints contradict each other: no point satisfies them all")
         return self._basis
@@ -78,6 +75,15 @@ class Relations:
         except (ValueError, sp.polys.polyerrors.CoercionFailed):  # irrational coefficients
             _, rem = sp.reduced(expr, basis, *gens, order="lex")
             return rem
+
+
+@lru_cache(maxsize=256)
+def _groebner(polys: tuple[sp.Expr, ...], gens: tuple[sp.Expr, ...]) -> tuple[sp.Expr, ...]:
+    """A Gröbner basis of ``polys``: themselves if their leading terms are pairwise coprime."""
+    leads = [sp.Poly(p, *gens).monoms(order="lex")[0] for p in polys]
+    if all(not any(x and y for x, y in zip(m, n)) for i, m in enumerate(leads) for n in leads[i + 1:]):
+        return polys  # Buchberger's first criterion: every S-polynomial reduces to zero
+    return tuple(sp.groebner(polys, *gens, order="lex").exprs)
 
 
 def reduce_denominators(expr: sp.Expr, relations: Relations) -> sp.Expr:
@@ -97,8 +103,13 @@ def reduce_denominators(expr: sp.Expr, relations: Relations) -> sp.Expr:
 
 def poly_remainder(poly: sp.Expr, relations: Relations) -> sp.Expr | None:
     """The remainder of the polynomial ``poly`` (rational coefficients), or None if it is not one."""
-    gens = list(dict.fromkeys(relations.leading + relations.trailing + sorted(poly.free_symbols, key=str)))
-    relations_basis = relations.basis()
+    gens = tuple(dict.fromkeys(relations.leading + relations.trailing + sorted(poly.free_symbols, key=str)))
+    return _poly_remainder(poly, tuple(relations.basis()), gens)
+
+
+@lru_cache(maxsize=1024)
+def _poly_remainder(poly: sp.Expr, relations_basis: tuple[sp.Expr, ...], gens: tuple[sp.Expr, ...]) -> sp.Expr | None:
+    """(cached: the entries of a matrix share their denominators and, without angles, their relations)"""
     try:
         ring = PolyRing(gens, sp.QQ, lex)
         element = ring.from_expr(poly)

@@ -95,6 +95,7 @@ _MAX_MULTIPLE = 64  # sin(n phi) for |n| up to this is expanded in sin(phi), cos
 _UNSUPPORTED = (sp.Derivative, sp.Integral, sp.Subs, sp.Sum, sp.Product, sp.Limit, sp.Order,
                 sp.polys.rootoftools.RootOf, sp.RootSum)
 _SAMPLES = 3
+_IMAGINARY = sp.Dummy("i")  # the variable standing for sympy.I (the same in every call, so caches share)
 _MAX_DRAWS = 100  # draws to find _SAMPLES points where the nonnegative expressions are >= 0
 #: Assumptions a symbol may carry: none, or "real". Others (positive, integer, ...) let sympy
 #: simplify while an expression is built, which "for all real values" would not allow.
@@ -534,7 +535,7 @@ def _normal_form(
 
     whole = whole.xreplace({f: expand(f)[0 if f.func is sp.cos else 1] for f in trig})
 
-    imaginary = sp.Dummy("i")
+    imaginary = _IMAGINARY
     relations.add(imaginary, (), imaginary**2 + 1)
     whole = whole.xreplace({sp.I: imaginary})
     for comps in units:
