@@ -256,6 +256,20 @@ def test_derivatives_are_refused_unless_asked_to_evaluate_them():
     assert is_identity(lhs, rhs, differentiate=True)
 
 
+def test_a_derivative_along_a_constrained_symbol_is_refused():
+    """k.k = 1 on the sphere, but d/dk_x (k.k) = 2 k_x: the constraint does not fix derivatives."""
+    with pytest.raises(ValueError, match="derivative with respect to k_x"):
+        is_identity(sp.Derivative(k.dot(k), k[0]), 0, unit=[k], differentiate=True)
+    with pytest.raises(ValueError, match="derivative with respect to x"):
+        is_identity(sp.Derivative(x**2, x), 2, constraints=[x - 1], differentiate=True)
+    assert is_identity(sp.Derivative(k.dot(k), k[0]), 2 * k[0], differentiate=True)  # k free: fine
+
+
+def test_higher_derivatives():
+    assert is_identity(sp.Derivative(sp.sin(w * t), (t, 2)), -(w**2) * sp.sin(w * t), differentiate=True)
+    assert not is_identity(sp.Derivative(sp.sin(w * t), (t, 2)), w**2 * sp.sin(w * t), differentiate=True)
+
+
 def test_a_quaternion_is_differentiated_entry_by_entry():
     derivative = symbolic._differentiated(sp.Derivative(spin, t))
     assert isinstance(derivative, Quaternion)

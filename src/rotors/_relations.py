@@ -32,6 +32,7 @@ class Relations:
         self.leading: list[sp.Symbol] = []
         self.trailing: list[sp.Symbol] = []
         self._basis: list[sp.Expr] | None = None
+        self._own: list[sp.Expr] | None = None
 
     def add(self, leading: sp.Symbol, trailing: tuple[sp.Symbol, ...], poly: sp.Expr, *, front: bool = False) -> None:
         self.polys.append(poly)
@@ -40,7 +41,7 @@ class Relations:
         else:
             self.leading.append(leading)
         self.trailing.extend(trailing)
-        self._basis = None
+        self._basis = self._own = None
 
     def unit(self, comps: tuple[sp.Symbol, ...]) -> None:
         self.add(comps[0], comps[1:], sum(c**2 for c in comps) - 1)
@@ -49,17 +50,29 @@ class Relations:
         """A caller's relation ``poly = 0``, with no designated leading variable."""
         self.polys.append(poly)
         self.trailing.extend(sorted(poly.free_symbols, key=str))
-        self._basis = None
+        self._basis = self._own = None
 
     def gens(self, expr: sp.Expr) -> list[sp.Expr]:
-        """Generators for lex order: leading variables first, so each relation's leading term is a power."""
+        """Generators for lex order: leading variables first, so each relation's leading term is a power.
+
+        The relations' own variables come first, in the order their basis was computed in, so
+        that the basis stays a Gröbner basis whatever else ``expr`` contains.
+        """
         others = list(sp.Poly(expr).gens) if expr.free_symbols else []
-        return list(dict.fromkeys(self.leading + self.trailing + others))
+        return list(dict.fromkeys(self.ordered() + others))
+
+    def ordered(self, symbols: set[sp.Symbol] = frozenset()) -> list[sp.Expr]:
+        """The relations' variables in lex order, then ``symbols`` sorted by name."""
+        if self._own is None:
+            polys = sp.Add(*self.polys)
+            own = list(sp.Poly(polys).gens) if polys.free_symbols else []
+            self._own = list(dict.fromkeys(self.leading + self.trailing + own))
+        return list(dict.fromkeys(self._own + sorted(symbols, key=str)))
 
     def basis(self) -> list[sp.Expr]:
         """The relations as a Gröbner basis for lex order in :meth:`gens`."""
         if self._basis is None:
-            self._basis = list(_groebner(tuple(self.polys), tuple(self.gens(sp.Add(*self.polys)))))
+            self._basis = list(_groebner(tuple(self.polys), tuple(self.ordered())))
             if any(not g.free_symbols for g in self._basis):  # 1 is in the ideal
                 raise ValueError("the constraints contradict each other: no point satisfies them all")
         return self._basis
@@ -103,7 +116,7 @@ def reduce_denominators(expr: sp.Expr, relations: Relations) -> sp.Expr:
 
 def poly_remainder(poly: sp.Expr, relations: Relations) -> sp.Expr | None:
     """The remainder of the polynomial ``poly`` (rational coefficients), or None if it is not one."""
-    gens = tuple(dict.fromkeys(relations.leading + relations.trailing + sorted(poly.free_symbols, key=str)))
+    gens = tuple(relations.ordered(poly.free_symbols))
     return _poly_remainder(poly, tuple(relations.basis()), gens)
 
 
@@ -127,7 +140,7 @@ def reduced_numerator(expr: sp.Expr, relations: Relations) -> sp.Expr | None:
     sympy's polynomial field, without expanding sympy expressions, then the numerator is
     divided by the Gröbner basis of the relations.
     """
-    gens = list(dict.fromkeys(relations.leading + relations.trailing + sorted(expr.free_symbols, key=str)))
+    gens = relations.ordered(expr.free_symbols)
     if not gens:
         return None
     relations_basis = relations.basis()

@@ -221,7 +221,9 @@ def is_identity(
     differentiate : bool
         Evaluate every ``Derivative`` in the sides first (sympy's ``doit``; a derivative of a
         Quaternion or Matrix entry by entry), so that ``Derivative(q, t)`` can be compared with
-        :math:`\tfrac12 q\,\omega`. Without it an unevaluated derivative is refused.
+        :math:`\tfrac12 q\,\omega`. Without it an unevaluated derivative is refused, and so is a
+        derivative with respect to a unit vector's component or a symbol of a constraint
+        (derivatives are taken before the constraints are used).
 
     Returns
     -------
@@ -279,14 +281,15 @@ def is_identity(
     >>> symbolic.is_identity(x**2, 1, constraints=[sp.Eq(x, -1)])
     True
     """
-    if differentiate:
-        lhs, rhs = _differentiated(lhs), _differentiated(rhs)
-    left, right = _as_matrix(lhs, "lhs"), _as_matrix(rhs, "rhs")
-    if left.shape != right.shape:
-        raise ValueError(f"the two sides have different shapes: {left.shape} and {right.shape}")
     units = _unit_components(unit)
     assumed = [_as_scalar(e, "nonnegative") for e in nonnegative]
     zeros = [_as_scalar(e, "constraints") for e in constraints]
+    if differentiate:
+        fixed = {s for comps in units for s in comps} | sp.Tuple(*zeros).free_symbols
+        lhs, rhs = _differentiated(lhs, fixed), _differentiated(rhs, fixed)
+    left, right = _as_matrix(lhs, "lhs"), _as_matrix(rhs, "rhs")
+    if left.shape != right.shape:
+        raise ValueError(f"the two sides have different shapes: {left.shape} and {right.shape}")
     extra = sp.Tuple(*assumed, *zeros).free_symbols
     real = {s: sp.Dummy(s.name, real=True) for s in (left.free_symbols | right.free_symbols | extra)}
     real.update({s: sp.Dummy(s.name, real=True) for comps in units for s in comps if s not in real})
@@ -317,19 +320,39 @@ def _as_scalar(item: object, name: str) -> sp.Expr:
     return matrix[0, 0]
 
 
-def _differentiated(side: object) -> object:
-    """``side`` with every ``Derivative`` evaluated; a derivative of a Quaternion or Matrix entry by entry."""
-    if isinstance(side, sp.Derivative) and isinstance(side.expr, (Quaternion, sp.MatrixBase)):
-        inner, variables = side.expr, side.variable_count
+def _differentiated(side: object, fixed: set[sp.Symbol] = frozenset()) -> object:
+    """``side`` with every ``Derivative`` evaluated; a derivative of a Quaternion or Matrix entry by entry.
+
+    Derivatives are taken before any constraint is used, so one with respect to a symbol in
+    ``fixed`` (a unit vector's component, a symbol of a constraint) is refused: on the sphere
+    :math:`\mathbf{k}\cdot\mathbf{k}` and 1 are equal, their derivatives by :math:`k_x` are not.
+    """
+
+    def evaluate(derivative: sp.Derivative) -> object:
+        for variable in derivative.variables:
+            if not isinstance(variable, sp.Symbol) or variable in fixed:
+                raise ValueError(
+                    f"differentiate: a derivative with respect to {variable} is not determined by the "
+                    "values the constraints allow; differentiate with respect to a free symbol"
+                )
+        inner = derivative.expr
         if isinstance(inner, Quaternion):
-            return Quaternion(*(sp.Derivative(c, *variables).doit() for c in (inner.a, inner.b, inner.c, inner.d)))
-        return inner.applyfunc(lambda c: sp.Derivative(c, *variables).doit())
+            parts = (inner.a, inner.b, inner.c, inner.d)
+            return Quaternion(*(sp.Derivative(c, *derivative.variable_count).doit() for c in parts))
+        if isinstance(inner, sp.MatrixBase):
+            return inner.applyfunc(lambda c: sp.Derivative(c, *derivative.variable_count).doit())
+        return derivative.doit()
+
+    if isinstance(side, sp.Derivative):
+        return evaluate(side) if isinstance(side.expr, (Quaternion, sp.MatrixBase)) else side.replace(
+            lambda e: isinstance(e, sp.Derivative), evaluate
+        )
     if isinstance(side, Quaternion):
-        return Quaternion(*(_differentiated(c) for c in (side.a, side.b, side.c, side.d)))
+        return Quaternion(*(_differentiated(c, fixed) for c in (side.a, side.b, side.c, side.d)))
     if isinstance(side, sp.MatrixBase):
-        return side.applyfunc(_differentiated)
+        return side.applyfunc(lambda c: _differentiated(c, fixed))
     if isinstance(side, sp.Basic):
-        return side.replace(lambda e: isinstance(e, sp.Derivative), lambda e: e.doit())
+        return side.replace(lambda e: isinstance(e, sp.Derivative), evaluate)
     return side
 
 
