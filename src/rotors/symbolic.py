@@ -321,7 +321,7 @@ def _as_scalar(item: object, name: str) -> sp.Expr:
 
 
 def _differentiated(side: object, fixed: set[sp.Symbol] = frozenset()) -> object:
-    """``side`` with every ``Derivative`` evaluated; a derivative of a Quaternion or Matrix entry by entry.
+    r"""``side`` with every ``Derivative`` evaluated; a derivative of a Quaternion or Matrix entry by entry.
 
     Derivatives are taken before any constraint is used, so one with respect to a symbol in
     ``fixed`` (a unit vector's component, a symbol of a constraint) is refused: on the sphere
