@@ -20,7 +20,7 @@ from rotors.symbolic import _algebraically_zero, _numerically_equal, is_identity
 t, W, w, x, y = sp.symbols("t Omega omega x y", real=True)
 s, a, b, c = sp.symbols("s a b c", real=True)
 p0, p1, p2, p3 = sp.symbols("p0:4", real=True)
-k = vector("k")
+k, v = vector("k"), vector("v")
 q0 = Quaternion(s, a, b, c)
 p = Quaternion(p0, p1, p2, p3)
 TINY = sp.Rational(1, 10**45)  # below the numerical tolerance of 10**-40
@@ -116,6 +116,10 @@ TRUE = [
     ("R(pq) = R(p) R(q)", (p * q0).to_rotation_matrix(), p.to_rotation_matrix() * q0.to_rotation_matrix(), {"unit": [p, q0]}),
     ("R(pq) = R(p) R(q), explicit", explicit_matrix(p * q0), explicit_matrix(p) * explicit_matrix(q0), {"unit": [p, q0]}),
     ("R(-q) = R(q)", explicit_matrix(-q0), E, {}),
+    ("the sandwich is the matrix", (q0 * Q(0, v) * q0.conjugate()).to_Matrix()[1:, :], E * v, {"unit": [q0]}),
+    ("the scalar part from the trace, s >= 0", sp.sqrt(1 + R.trace()) / 2, s, {"unit": [q0], "nonnegative": [s]}),
+    ("|2 sin t cos t| = 2 sin t cos t for both >= 0", sp.Abs(sp.sin(2 * t)), 2 * sp.sin(t) * sp.cos(t),
+     {"nonnegative": [sp.sin(t), sp.cos(t)]}),
 ]
 
 
@@ -145,6 +149,9 @@ FALSE = [
     ("derivative with the wrong sign", sp.Derivative(spin, t), -spin * rate / 2, {"unit": [k], "differentiate": True}),
     ("R^T R = I without the unit constraint", E.T * E, sp.eye(3), {}),
     ("det R = 1 without the unit constraint", E.det(), 1, {}),
+    ("the sandwich is the transposed matrix", (q0 * Q(0, v) * q0.conjugate()).to_Matrix()[1:, :], E.T * v, {"unit": [q0]}),
+    ("the scalar part from the trace needs s >= 0", sp.sqrt(1 + R.trace()) / 2, s, {"unit": [q0]}),
+    ("the scalar part from the trace is not -s", sp.sqrt(1 + R.trace()) / 2, -s, {"unit": [q0], "nonnegative": [s]}),
     ("R(pq) = R(q) R(p)", explicit_matrix(p * q0), explicit_matrix(q0) * explicit_matrix(p), {"unit": [p, q0]}),
     *[
         (f"R^T R = I with entry ({i}, {j}) of R wrong", _wrong_entry(E, i, j).T * _wrong_entry(E, i, j), sp.eye(3),

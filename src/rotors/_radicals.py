@@ -93,9 +93,10 @@ class Radicals:
             return sp.Pow(base, exponent)
         if not (numerator.free_symbols or denominator.free_symbols):
             return sp.Pow(numerator / denominator, exponent)  # a constant, evaluated exactly
-        for m in self.nonnegative:  # B = M**q with M >= 0: the principal root is M
-            if self.is_zero(numerator / denominator - m**q):
-                return m**p
+        for m in self.nonnegative:  # B = c M**q with c > 0, M >= 0: the principal root is c**(1/q) M
+            c = self._ratio(numerator, denominator, m**q)
+            if c is not None and c.is_positive:
+                return c**exponent * m**p
         key = (numerator, denominator, q)
         if key not in self._roots:
             r = sp.Dummy("r")
@@ -109,10 +110,10 @@ class Radicals:
             return sp.Abs(arg)
         if not (numerator.free_symbols or denominator.free_symbols):
             return sp.Abs(numerator / denominator)
-        value = numerator / denominator
-        for m in self.nonnegative:  # e = +-M with M >= 0: |e| = M
-            if self.is_zero(value - m) or self.is_zero(value + m):
-                return m
+        for m in self.nonnegative:  # e = c M with M >= 0: |e| = |c| M
+            c = self._ratio(numerator, denominator, m)
+            if c is not None and c.is_extended_real:
+                return sp.Abs(c) * m
         if not self._is_real(numerator) or not self._is_real(denominator):
             return sp.Abs(arg)  # |z| of a complex z is not sqrt(z**2): an unknown of its own
         for key in ((numerator, denominator), (sp.expand(-numerator), denominator)):
@@ -123,6 +124,18 @@ class Radicals:
         self.real.add(a)
         self._absolutes[(numerator, denominator)] = a
         return a
+
+    def _ratio(self, numerator: sp.Expr, denominator: sp.Expr, target: sp.Expr) -> sp.Expr | None:
+        """The constant ``c`` with ``numerator/denominator = c * target`` modulo the relations, or None.
+
+        Remainders are linear, so if the two are proportional so are their reduced forms; a
+        ratio that cancels to a number is exact, whatever the forms.
+        """
+        target_numerator, target_denominator = self._parts(target)
+        if target_numerator == 0 or numerator == 0:
+            return None
+        ratio = sp.cancel(sp.expand(numerator * target_denominator) / sp.expand(denominator * target_numerator))
+        return None if ratio.free_symbols else ratio
 
     def _is_real(self, poly: sp.Expr) -> bool:
         """True if ``poly`` is a polynomial with rational coefficients in variables known to be real."""

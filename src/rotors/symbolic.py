@@ -38,8 +38,9 @@ on sampling alone. A call runs in three steps, in this order:
      principal values, but they do not know the sign of :math:`r` or :math:`A`: a radicand or
      an argument that reduces to a constant is evaluated exactly (so
      :math:`\sqrt{s^2 + x^2 + y^2 + z^2}` is 1 for a unit quaternion), and one that reduces to
-     :math:`M^q` or :math:`\pm M` for an expression :math:`M` the caller declares
-     ``nonnegative`` is replaced by :math:`M` (roots of declared factors are split off);
+     :math:`c M^q` (:math:`c > 0`) or :math:`c M` for an expression :math:`M` the caller
+     declares ``nonnegative`` is replaced by :math:`c^{1/q} M^p` or :math:`|c| M` (roots of
+     declared factors are split off);
    - the caller's ``constraints`` are relations of their own.
 
    The relations the checker makes have pairwise coprime leading terms in lex order
@@ -208,9 +209,9 @@ def is_identity(
         (or the four components of a unit quaternion).
     nonnegative : iterable of sympy expressions
         Expressions assumed :math:`\ge 0`, such as ``x`` or ``cos(theta/2)``. Under them
-        :math:`\sqrt{M^2} = M` and :math:`|M| = |-M| = M` for each declared :math:`M` (also when
-        the radicand or the argument equals :math:`M^2` or :math:`\pm M` only modulo the other
-        relations, as :math:`1 - \sin^2 x = \cos^2 x`), and
+        :math:`\sqrt{c M^2} = \sqrt{c} M` and :math:`|c M| = |c| M` for each declared :math:`M`
+        and number :math:`c` (also when the radicand or the argument equals :math:`c M^2` or
+        :math:`c M` only modulo the other relations, as :math:`1 - \sin^2 x = \cos^2 x`), and
         :math:`\sqrt{M z} = \sqrt{M}\sqrt{z}`. ``True`` then means "equal wherever both sides
         are defined and these expressions are :math:`\ge 0`"; the sample points are drawn there.
     constraints : iterable of sympy expressions or ``Eq``
@@ -498,8 +499,9 @@ def _normal_form(
     trig = whole.atoms(sp.sin, sp.cos)
     real = set(whole.free_symbols)  # the caller's symbols are real
 
-    # base angles: theta = L * phi with L the lcm of the denominators of theta's coefficients,
-    # so that every argument is an integer combination of base angles plus a constant
+    # base angles: each monomial m of an argument (Omega, t*Omega, ...) is m = L * phi with L
+    # the lcm of the denominators of m's coefficients, so that every argument is an integer
+    # combination of base angles plus a constant
     linear = {f: _linear_part(f.args[0], angles) for f in trig}
     denominators: dict[sp.Expr, list[int]] = {}
     for part in linear.values():
