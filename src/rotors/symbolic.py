@@ -272,11 +272,14 @@ def is_identity(
     >>> symbolic.is_identity(sp.sqrt(1 - sp.sin(x)**2), sp.cos(x), nonnegative=[sp.cos(x)])
     True
 
-    Sines of products, as in slerp, and derivatives:
+    Sines of products (as in slerp), derivatives and constraints:
 
     >>> t, w = sp.symbols("t Omega", real=True)
-    >>> symbolic.is_identity(sp.sin((1 - t) * w), sp.sin(w) * sp.cos(t * w) - sp.cos(w) * sp.sin(t * w))
+    >>> difference_rule = sp.sin(w) * sp.cos(t * w) - sp.cos(w) * sp.sin(t * w)
+    >>> symbolic.is_identity(sp.sin((1 - t) * w), difference_rule)
     True
+    >>> symbolic.is_identity(sp.sin(t * w), difference_rule)
+    False
     >>> symbolic.is_identity(sp.Derivative(sp.sin(t * w), t), w * sp.cos(t * w), differentiate=True)
     True
     >>> symbolic.is_identity(x**2, 1, constraints=[sp.Eq(x, -1)])
@@ -344,10 +347,8 @@ def _differentiated(side: object, fixed: set[sp.Symbol] = frozenset()) -> object
             return inner.applyfunc(lambda c: sp.Derivative(c, *derivative.variable_count).doit())
         return derivative.doit()
 
-    if isinstance(side, sp.Derivative):
-        return evaluate(side) if isinstance(side.expr, (Quaternion, sp.MatrixBase)) else side.replace(
-            lambda e: isinstance(e, sp.Derivative), evaluate
-        )
+    if isinstance(side, sp.Derivative) and isinstance(side.expr, (Quaternion, sp.MatrixBase)):
+        return evaluate(side)
     if isinstance(side, Quaternion):
         return Quaternion(*(_differentiated(c, fixed) for c in (side.a, side.b, side.c, side.d)))
     if isinstance(side, sp.MatrixBase):
