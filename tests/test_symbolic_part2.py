@@ -66,6 +66,15 @@ def explicit_matrix(q):
     ])
 
 
+def _euler_quaternion():
+    """Turns by W about z, then w about the new y, then t about the newest x."""
+    def turn(axis, angle):
+        return Q(sp.cos(angle / 2), sp.sin(angle / 2) * sp.Matrix(axis))
+    return turn([0, 0, 1], W) * turn([0, 1, 0], w) * turn([1, 0, 0], t)
+
+
+CROSS = sp.Matrix([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+RODRIGUES = sp.eye(3) + sp.sin(t) * CROSS + (1 - sp.cos(t)) * CROSS * CROSS
 R = q0.to_rotation_matrix()  # sympy's, divided by |q|^2
 E = explicit_matrix(q0)
 
@@ -116,6 +125,9 @@ TRUE = [
     ("R(pq) = R(p) R(q)", (p * q0).to_rotation_matrix(), p.to_rotation_matrix() * q0.to_rotation_matrix(), {"unit": [p, q0]}),
     ("R(pq) = R(p) R(q), explicit", explicit_matrix(p * q0), explicit_matrix(p) * explicit_matrix(q0), {"unit": [p, q0]}),
     ("R(-q) = R(q)", explicit_matrix(-q0), E, {}),
+    ("Euler angles z-y-x: the quaternion product's matrix", _euler_quaternion().to_rotation_matrix(),
+     sp.rot_axis3(W).T * sp.rot_axis2(w).T * sp.rot_axis1(t).T, {}),
+    ("Rodrigues' matrix is the quaternion's", Q(sp.cos(t / 2), sp.sin(t / 2) * k).to_rotation_matrix(), RODRIGUES, {"unit": [k]}),
     ("the sandwich is the matrix", (q0 * Q(0, v) * q0.conjugate()).to_Matrix()[1:, :], E * v, {"unit": [q0]}),
     ("the scalar part from the trace, s >= 0", sp.sqrt(1 + R.trace()) / 2, s, {"unit": [q0], "nonnegative": [s]}),
     ("|2 sin t cos t| = 2 sin t cos t for both >= 0", sp.Abs(sp.sin(2 * t)), 2 * sp.sin(t) * sp.cos(t),
@@ -152,6 +164,9 @@ FALSE = [
     ("the sandwich is the transposed matrix", (q0 * Q(0, v) * q0.conjugate()).to_Matrix()[1:, :], E.T * v, {"unit": [q0]}),
     ("the scalar part from the trace needs s >= 0", sp.sqrt(1 + R.trace()) / 2, s, {"unit": [q0]}),
     ("the scalar part from the trace is not -s", sp.sqrt(1 + R.trace()) / 2, -s, {"unit": [q0], "nonnegative": [s]}),
+    ("Euler angles in the wrong order", _euler_quaternion().to_rotation_matrix(),
+     sp.rot_axis1(t).T * sp.rot_axis2(w).T * sp.rot_axis3(W).T, {}),
+    ("Rodrigues' matrix needs the unit axis", Q(sp.cos(t / 2), sp.sin(t / 2) * k).to_rotation_matrix(), RODRIGUES, {}),
     ("R(pq) = R(q) R(p)", explicit_matrix(p * q0), explicit_matrix(q0) * explicit_matrix(p), {"unit": [p, q0]}),
     *[
         (f"R^T R = I with entry ({i}, {j}) of R wrong", _wrong_entry(E, i, j).T * _wrong_entry(E, i, j), sp.eye(3),

@@ -6,8 +6,10 @@ variable :math:`r` and the relation :math:`r^q D - N = 0`; an absolute value :ma
 hold for the principal value at every point where the expression is defined, so every identity
 proved with them is true; what they do not carry is the sign (:math:`r \ge 0`, :math:`A \ge 0`),
 so identities that need it are proved only through the caller's ``nonnegative`` expressions: if
-:math:`B \equiv M^q` (or :math:`e \equiv \pm M`) modulo the relations for a declared
-:math:`M \ge 0`, the root (or the absolute value) is :math:`M` itself. A radicand that reduces to a
+:math:`B \equiv c M^q` with a number :math:`c > 0` (or :math:`e \equiv c M`) modulo the
+relations for a declared :math:`M \ge 0`, the power is :math:`c^{p/q} M^p` (the absolute value
+:math:`|c| M`), and a declared factor of a radicand is split off, :math:`(M z)^{p/q} = M^{p/q}
+z^{p/q}`; :math:`|ab| = |a||b|` always. A radicand that reduces to a
 constant is evaluated exactly, which is how :math:`\sqrt{s^2 + x^2 + y^2 + z^2}` becomes 1 for a
 unit quaternion.
 """
