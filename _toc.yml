@@ -5,3 +5,7 @@ parts:
     numbered: true
     chapters:
       - file: chapters/01_plane
+  - caption: "Part II: Quaternions in practice"
+    numbered: true
+    chapters:
+      - file: chapters/06_matrix

@@ -144,3 +144,9 @@ def wrapped_angle(theta: ArrayLike) -> Figure:
     ax.set_title("The same motion, read as an angle")
     ax.legend(loc="upper left", fontsize=9)
     return fig
+
+
+# Figures of Part II, one module per group of chapters (re-exported here under the book's names).
+from ._figures_matrix import double_cover, gimbal_lock, matrix_to_quaternion_error, naive_from_matrix  # noqa: E402
+
+__all__ += ["double_cover", "naive_from_matrix", "matrix_to_quaternion_error", "gimbal_lock"]

@@ -1,0 +1,193 @@
+r"""Figures of chapters 6 and 7 (rotation matrices, conversions, Euler angles).
+
+Re-exported by :mod:`rotors.plotting`. Each function computes what it draws with
+:mod:`rotors.quaternion` and returns a :class:`matplotlib.figure.Figure` with an opaque light
+face colour, so that the figure reads the same in the book's light and dark themes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.figure import Figure
+from numpy.typing import ArrayLike
+
+from . import quaternion
+
+__all__ = ["double_cover", "naive_from_matrix", "matrix_to_quaternion_error", "gimbal_lock"]
+
+_FACE = "#fbfbf8"  # light and opaque: dark text on it stays legible in a dark theme
+_COMPONENTS = ("$s$", "$x$", "$y$", "$z$")
+_ENTRY_COLORS = ("C0", "C1", "C2", "C3", "C4", "C5", "C6", "C8", "C9")
+
+
+def _half_turn_path(axis: ArrayLike, angles: np.ndarray) -> np.ndarray:
+    """Return :math:`[\\cos\\tfrac{t}{2}, \\mathbf{k}\\sin\\tfrac{t}{2}]` along ``angles``, no sign choice."""
+    k = np.asarray(axis, dtype=float)
+    k = k / np.linalg.norm(k)
+    half = angles[:, None] / 2.0
+    return np.concatenate([np.cos(half), k * np.sin(half)], axis=-1)
+
+
+def _pi_ticks(ax, stop: float) -> None:
+    """Put ticks at multiples of pi up to ``stop``, labelled 0, π, 2π, ..."""
+    ticks = np.arange(0.0, stop + 1e-9, np.pi)
+    labels = ["0", "π"] + [f"{n}π" for n in range(2, len(ticks))]
+    ax.set_xticks(ticks, labels[: len(ticks)])
+
+
+def double_cover(axis: ArrayLike = (2.0, 3.0, 6.0), samples: int = 401) -> Figure:
+    r"""Plot :math:`q(t) = [\cos\tfrac{t}{2}, \mathbf{k}\sin\tfrac{t}{2}]` and its matrix over :math:`0 \le t \le 4\pi`.
+
+    The top panel draws the four components of :math:`q(t)`, followed continuously (no
+    canonical sign is chosen); the bottom panel draws the nine entries of
+    :func:`rotors.quaternion.to_matrix` of the same :math:`q(t)`. Dashed lines mark
+    :math:`t = 2\pi`, where :math:`q = -q(0)` while the matrix is back to the identity.
+
+    Parameters
+    ----------
+    axis : array_like, shape (3,)
+        The axis :math:`\mathbf{k}` (normalised here).
+    samples : int
+        Number of angles from 0 to :math:`4\pi`.
+
+    Examples
+    --------
+    >>> from rotors import plotting
+    >>> fig = plotting.double_cover()
+    >>> [len(ax.get_lines()) for ax in fig.axes]   # + the line at 2 pi and the zero line
+    [6, 11]
+    """
+    t = np.linspace(0.0, 4.0 * np.pi, samples)
+    q = _half_turn_path(axis, t)
+    matrices = quaternion.to_matrix(q).reshape(-1, 9)
+    fig = Figure(figsize=(7.0, 5.6), layout="constrained", facecolor=_FACE)
+    top, bottom = fig.subplots(2, 1, sharex=True)
+    for n, name in enumerate(_COMPONENTS):
+        top.plot(t, q[:, n], color=f"C{n}", lw=1.8, label=name)
+    for n in range(9):
+        row, col = divmod(n, 3)
+        bottom.plot(t, matrices[:, n], color=_ENTRY_COLORS[n], lw=1.4, label=f"$R_{{{row + 1}{col + 1}}}$")
+    for ax in (top, bottom):
+        ax.set_facecolor(_FACE)
+        ax.axvline(2.0 * np.pi, color="0.45", ls="--", lw=1.0)
+        ax.axhline(0.0, color="0.8", lw=0.8, zorder=0)
+        ax.set_ylim(-1.15, 1.15)
+        ax.grid(True, color="0.9")
+    top.set_title(r"the quaternion $q(t)$: back to itself only at $t = 4\pi$")
+    top.set_ylabel("component")
+    top.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=9, frameon=False)
+    bottom.set_title(r"its rotation matrix $R(q(t))$: back to $I$ at $t = 2\pi$")
+    bottom.set_ylabel("matrix entry")
+    bottom.set_xlabel(r"rotation angle $t$ about $\mathbf{k}$ (radians)")
+    bottom.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=8, frameon=False, handlelength=1.4)
+    _pi_ticks(bottom, 4.0 * np.pi)
+    return fig
+
+
+def naive_from_matrix(R: ArrayLike) -> np.ndarray:
+    r"""Return the textbook quaternion of ``R``: :math:`s = \tfrac12\sqrt{1 + \operatorname{tr} R}`, :math:`\mathbf{u} = (R_{32} - R_{23}, R_{13} - R_{31}, R_{21} - R_{12})/(4s)`.
+
+    Drawn for contrast with :func:`rotors.quaternion.from_matrix`: this formula divides by
+    :math:`s`, which vanishes at a half-turn, so it loses accuracy near one and returns inf or
+    NaN where rounding makes :math:`1 + \operatorname{tr} R \le 0`. Not for use.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import plotting
+    >>> plotting.naive_from_matrix(np.eye(3))
+    array([1., 0., 0., 0.])
+    """
+    m = np.asarray(R, dtype=float)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        s = np.sqrt(1.0 + np.trace(m, axis1=-2, axis2=-1)) / 2.0
+        u = np.stack([m[..., 2, 1] - m[..., 1, 2], m[..., 0, 2] - m[..., 2, 0], m[..., 1, 0] - m[..., 0, 1]], axis=-1)
+        return np.concatenate([s[..., None], u / (4.0 * s[..., None])], axis=-1)
+
+
+def matrix_to_quaternion_error(axis: ArrayLike = (2.0, 3.0, 6.0), distances: ArrayLike | None = None) -> Figure:
+    r"""Plot the error of two matrix-to-quaternion methods for turns by :math:`\pi - \delta`.
+
+    For each distance :math:`\delta` from a half-turn, :math:`q` is
+    :func:`rotors.quaternion.from_axis_angle` of ``axis`` and :math:`\pi - \delta`, and
+    :math:`R` its :func:`~rotors.quaternion.to_matrix`. Drawn on log scales: the distance
+    :math:`|\hat q - q|` (the smaller of :math:`\hat q \mp q`) for :func:`naive_from_matrix` and
+    for :func:`rotors.quaternion.from_matrix`. Distances where the naive formula returns inf
+    or NaN are marked at the top of the plot with crosses.
+
+    Examples
+    --------
+    >>> from rotors import plotting
+    >>> fig = plotting.matrix_to_quaternion_error()
+    >>> [line.get_label() for line in fig.axes[0].get_lines()]
+    ['naive: $s = \\sqrt{1 + \\mathrm{tr}\\,R}\\,/\\,2$', 'naive: inf or NaN', 'quaternion.from_matrix']
+    """
+    delta = np.logspace(-12.0, 0.0, 49) if distances is None else np.asarray(distances, dtype=float)
+    q = quaternion.from_axis_angle(axis, np.pi - delta)
+    R = quaternion.to_matrix(q)
+
+    def error(estimate: np.ndarray) -> np.ndarray:
+        return np.minimum(np.linalg.norm(estimate - q, axis=-1), np.linalg.norm(estimate + q, axis=-1))
+
+    naive, robust = error(naive_from_matrix(R)), error(quaternion.from_matrix(R))
+    floor = 2.0**-60  # an exact answer is drawn at the bottom of the log axis
+    finite = np.isfinite(naive)
+    fig = Figure(figsize=(6.4, 3.8), layout="constrained", facecolor=_FACE)
+    ax = fig.add_subplot(facecolor=_FACE)
+    ax.loglog(delta[finite], np.maximum(naive[finite], floor), "o-", color="C3", ms=3.5, lw=1.4,
+              label=r"naive: $s = \sqrt{1 + \mathrm{tr}\,R}\,/\,2$")
+    ax.loglog(delta[~finite], np.full(np.count_nonzero(~finite), 1.0), "x", color="C3", ms=7,
+              label="naive: inf or NaN")
+    ax.loglog(delta, np.maximum(robust, floor), "s-", color="C0", ms=3.0, lw=1.4, label="quaternion.from_matrix")
+    ax.set_xlabel(r"distance from a half-turn, $\delta = \pi - \theta$ (radians)")
+    ax.set_ylabel(r"error $|\hat q - q|$")
+    ax.set_title("Matrix to quaternion near a half-turn")
+    ax.set_ylim(1e-19, 10.0)
+    ax.grid(True, which="major", color="0.88")
+    ax.legend(loc="upper right", fontsize=8, framealpha=0.9)
+    return fig
+
+
+def gimbal_lock(seq: str = "ZYX", first: float = 0.5, third: float = 0.2,
+                middles: ArrayLike = (np.pi / 2, np.pi / 3), trade: float = np.pi / 2) -> Figure:
+    r"""Plot the matrix of Euler angles :math:`(\alpha_0 + \lambda, \beta, \gamma_0 + \lambda)` against :math:`\lambda`.
+
+    One panel for each middle angle :math:`\beta` in ``middles``; each draws the nine entries
+    of :func:`rotors.quaternion.to_matrix` of :func:`rotors.quaternion.from_euler` for
+    :math:`\lambda` from ``-trade`` to ``trade``, where the first and third angles grow
+    together. At gimbal lock (:math:`\beta = \pm\pi/2` for a Tait-Bryan ``seq``) the entries
+    stay constant, for :math:`\beta = \pi/2` in ``"ZYX"`` because only
+    :math:`\alpha - \gamma` matters there. Dots mark :math:`\lambda = 0` and
+    :math:`\lambda = \tfrac12` ``trade``: two different angle triples.
+
+    Examples
+    --------
+    >>> from rotors import plotting
+    >>> fig = plotting.gimbal_lock()
+    >>> len(fig.axes), [len(ax.get_lines()) for ax in fig.axes]
+    (2, [10, 10])
+    """
+    lam = np.linspace(-trade, trade, 181)
+    marks = np.array([0.0, 0.5 * trade])
+    betas = np.atleast_1d(np.asarray(middles, dtype=float))
+    fig = Figure(figsize=(7.0, 3.6), layout="constrained", facecolor=_FACE)
+    axes = fig.subplots(1, betas.size, sharey=True, squeeze=False)[0]
+    for ax, beta in zip(axes, betas):
+        ax.set_facecolor(_FACE)
+        angles = np.stack([first + lam, np.full_like(lam, beta), third + lam], axis=-1)
+        entries = quaternion.to_matrix(quaternion.from_euler(seq, angles)).reshape(-1, 9)
+        for n in range(9):
+            row, col = divmod(n, 3)
+            ax.plot(np.degrees(lam), entries[:, n], color=_ENTRY_COLORS[n], lw=1.4,
+                    label=f"$R_{{{row + 1}{col + 1}}}$")
+        at_marks = np.stack([first + marks, np.full_like(marks, beta), third + marks], axis=-1)
+        marked = quaternion.to_matrix(quaternion.from_euler(seq, at_marks)).reshape(-1, 9)
+        ax.plot(np.repeat(np.degrees(marks), 9), marked.ravel(), "o", color="0.3", ms=3.5)
+        ax.set_title(rf"middle angle $\beta = {np.degrees(beta):.4g}°$")
+        ax.set_xlabel(r"$\lambda$ (degrees): angles $(\alpha_0 + \lambda,\ \beta,\ \gamma_0 + \lambda)$", fontsize=9)
+        ax.set_xticks(np.degrees([-trade, -0.5 * trade, 0.0, 0.5 * trade, trade]))
+        ax.set_ylim(-1.1, 1.1)
+        ax.grid(True, color="0.9")
+    axes[0].set_ylabel(f"entry of the matrix of {seq!r}")
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside right center", fontsize=8, framealpha=0.9)
+    return fig
