@@ -150,3 +150,9 @@ def wrapped_angle(theta: ArrayLike) -> Figure:
 from ._figures_matrix import double_cover, gimbal_lock, matrix_to_quaternion_error, naive_from_matrix  # noqa: E402
 
 __all__ += ["double_cover", "naive_from_matrix", "matrix_to_quaternion_error", "gimbal_lock"]
+from ._figures_motion import (body_rates, euler_lerp, gyro_integration, interpolation_plane,  # noqa: E402
+                              interpolation_speed, lerp, nlerp, piecewise_slerp, short_path,
+                              small_angle_error, squad_rates)
+
+__all__ += ["lerp", "nlerp", "euler_lerp", "piecewise_slerp", "body_rates", "interpolation_plane",
+            "interpolation_speed", "short_path", "squad_rates", "small_angle_error", "gyro_integration"]

@@ -405,3 +405,5 @@ __all__ += [
     "from_rotvec", "to_rotvec", "from_matrix", "from_euler", "to_euler", "exp", "log", "slerp",
     "angle_between", "GimbalLockWarning", "GIMBAL_LOCK_THRESHOLD", "ORTHONORMAL_TOLERANCE",
 ]
+from ._spline import squad, squad_controls  # noqa: E402  (chapter 8; helper P2)
+__all__ += ["squad", "squad_controls"]

@@ -1,0 +1,346 @@
+r"""Figures of chapters 8 and 9 (interpolation, attitude error, kinematics).
+
+Re-exported by :mod:`rotors.plotting`. Each function computes what it draws with
+:mod:`rotors.quaternion` (or draws exactly the arrays it is given) and returns a
+:class:`matplotlib.figure.Figure` with an opaque light face colour, so that the figure reads
+the same in the book's light and dark themes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from numpy.typing import ArrayLike
+
+from . import quaternion
+
+__all__ = [
+    "lerp", "nlerp", "euler_lerp", "piecewise_slerp", "body_rates", "interpolation_plane",
+    "interpolation_speed", "short_path", "squad_rates", "small_angle_error", "gyro_integration",
+]
+
+_FACE = "#fbfbf8"  # light and opaque: dark text on it stays legible in a dark theme
+_FONT = 10
+_GUIDE = "0.6"
+_COLORS = {"lerp": "C1", "nlerp": "C2", "slerp": "C0", "Euler angles": "C3"}
+
+
+def _axes(fig: Figure, *args, **kwargs) -> Axes:
+    """Add axes with the light face, a faint grid and tick labels sized for a phone."""
+    ax = fig.add_subplot(*args, facecolor=_FACE, **kwargs)
+    ax.tick_params(labelsize=_FONT - 1)
+    ax.grid(True, color="0.9")
+    return ax
+
+
+def lerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> np.ndarray:
+    r"""Return the straight chord :math:`(1-t)\,q_0 + t\,q_1` (not unit length in between).
+
+    Examples
+    --------
+    >>> from rotors import plotting
+    >>> plotting.lerp([1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], 0.5)
+    array([0.5, 0.5, 0. , 0. ])
+    """
+    a, b = np.asarray(q0, dtype=float), np.asarray(q1, dtype=float)
+    tt = np.asarray(t, dtype=float)[..., None]
+    return (1.0 - tt) * a + tt * b
+
+
+def nlerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> np.ndarray:
+    r"""Return the chord :func:`lerp` pushed out to the unit sphere, :math:`\mathrm{lerp}/|\mathrm{lerp}|`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import plotting
+    >>> np.round(plotting.nlerp([1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], 0.5), 6)
+    array([0.707107, 0.707107, 0.      , 0.      ])
+    """
+    return quaternion.normalize(lerp(q0, q1, t))
+
+
+def euler_lerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike, seq: str = "ZYX") -> np.ndarray:
+    r"""Interpolate the Euler angles of ``q0`` and ``q1`` (sequence ``seq``) linearly, then convert back.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import plotting, quaternion as qt
+    >>> q1 = qt.from_axis_angle([0.0, 0.0, 1.0], 1.0)
+    >>> np.round(plotting.euler_lerp([1.0, 0.0, 0.0, 0.0], q1, 0.5), 6)
+    array([0.968912, 0.      , 0.      , 0.247404])
+    """
+    e0 = quaternion.to_euler(q0, seq)
+    e1 = quaternion.to_euler(q1, seq)
+    tt = np.asarray(t, dtype=float)[..., None]
+    return quaternion.from_euler(seq, (1.0 - tt) * e0 + tt * e1)
+
+
+def piecewise_slerp(keys: ArrayLike, t: ArrayLike) -> np.ndarray:
+    r"""Slerp from key :math:`q_i` to :math:`q_{i+1}` for :math:`i \le t \le i+1` (sign-aligned keys, as in squad).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import plotting, quaternion as qt
+    >>> keys = qt.from_axis_angle([0.0, 0.0, 1.0], [0.0, 1.0, 3.0])
+    >>> np.round(qt.to_axis_angle(plotting.piecewise_slerp(keys, [0.5, 1.5]))[1], 12)
+    array([0.5, 2. ])
+    """
+    q, _ = quaternion.squad_controls(keys)
+    tt = np.asarray(t, dtype=float)
+    i = np.clip(np.floor(tt).astype(np.intp), 0, len(q) - 2)
+    return quaternion.slerp(q[i], q[i + 1], tt - i)
+
+
+def body_rates(q: ArrayLike, dt: float) -> np.ndarray:
+    r"""Return the body angular velocity between successive samples, :math:`2\log(q_k^{*}q_{k+1})/\Delta t`.
+
+    The vector part of the result, one row fewer than ``q``: the rotation vector of the step
+    from :math:`q_k` to :math:`q_{k+1}`, measured in the body frame of :math:`q_k`, divided by
+    the time step. It is the exact rate of a constant-rate turn, and the average rate of any
+    other motion over the step (to second order).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import plotting, quaternion as qt
+    >>> q = qt.from_axis_angle([0.0, 0.0, 1.0], [0.0, 0.1, 0.2])
+    >>> np.round(plotting.body_rates(q, 0.1), 12) + 0.0
+    array([[0., 0., 1.],
+           [0., 0., 1.]])
+    """
+    arr = np.asarray(q, dtype=float)
+    step = quaternion.mul(quaternion.conj(arr[:-1]), arr[1:])
+    return quaternion.to_rotvec(step) / dt
+
+
+def interpolation_plane(q0: ArrayLike, q1: ArrayLike, samples: int = 9) -> Figure:
+    r"""Draw lerp, nlerp and slerp from ``q0`` to ``q1`` in the plane of the two unit quaternions.
+
+    All three are combinations of :math:`q_0` and :math:`q_1`, so they lie in the plane through
+    the origin that contains both; the figure uses the orthonormal basis
+    :math:`e_0 = q_0`, :math:`e_1 \propto q_1 - (q_0\cdot q_1)\,q_0` of that plane, in which
+    the unit sphere of quaternions cuts the unit circle. Markers: ``samples`` equally spaced
+    values of :math:`t` from 0 to 1 for each method. ``q0`` and ``q1`` must be unit and not
+    parallel.
+
+    Examples
+    --------
+    >>> from rotors import plotting, quaternion as qt
+    >>> fig = plotting.interpolation_plane([1.0, 0, 0, 0], qt.from_axis_angle([0, 0, 1.0], 2.6))
+    >>> [line.get_label() for line in fig.axes[0].get_lines()][1:4]
+    ['lerp (chord)', 'nlerp', 'slerp']
+    """
+    a, b = np.asarray(q0, dtype=float), np.asarray(q1, dtype=float)
+    e1 = b - (a @ b) * a
+    e1 = e1 / np.linalg.norm(e1)
+    t = np.linspace(0.0, 1.0, samples)
+    fig = Figure(figsize=(5.4, 4.2), layout="constrained", facecolor=_FACE)
+    ax = _axes(fig)
+    circle = np.linspace(0.0, 2.0 * np.pi, 361)
+    ax.plot(np.cos(circle), np.sin(circle), color=_GUIDE, lw=1.0, label="unit circle")
+    styles = {"lerp (chord)": (lerp, "s", 7, "none"), "nlerp": (nlerp, "o", 7, "none"),
+              "slerp": (quaternion.slerp, "o", 3.5, None)}
+    for name, (method, marker, size, face) in styles.items():
+        q = method(a, b, t)
+        color = _COLORS[name.split()[0]]
+        ax.plot(q @ a, q @ e1, marker, ms=size, mfc=face or color, color=color, mew=1.3, label=name)
+    ax.plot([1.0, b @ a], [0.0, b @ e1], color=_COLORS["lerp"], lw=0.8, zorder=0)
+    ax.annotate("$q_0$", (1.0, 0.0), xytext=(8, -12), textcoords="offset points", fontsize=_FONT + 1)
+    ax.annotate("$q_1$", (b @ a, b @ e1), xytext=(-6, 8), textcoords="offset points", fontsize=_FONT + 1)
+    ax.set_aspect("equal")
+    ax.set_xlim(-1.2, 1.25)
+    ax.set_ylim(-0.25, 1.2)
+    ax.set_xlabel(r"component along $q_0$", fontsize=_FONT)
+    ax.set_ylabel(r"component along $e_1$", fontsize=_FONT)
+    ax.legend(loc="lower left", fontsize=_FONT - 1)
+    return fig
+
+
+def interpolation_speed(q0: ArrayLike, q1: ArrayLike, seq: str = "ZYX", samples: int = 201) -> Figure:
+    r"""Plot the angular speed of lerp, nlerp, slerp and Euler-angle interpolation from ``q0`` to ``q1``.
+
+    For each method, :func:`rotors.quaternion.angle_between` of successive samples (of
+    ``samples`` equally spaced :math:`t` in :math:`[0, 1]`) divided by the step in :math:`t`,
+    in degrees per unit of :math:`t`, drawn at the midpoints of the steps. lerp and nlerp give
+    the same rotations (one is a positive multiple of the other), so their curves coincide;
+    the Euler angles use :func:`euler_lerp` with ``seq``.
+
+    Examples
+    --------
+    >>> from rotors import plotting, quaternion as qt
+    >>> q1 = qt.from_euler("ZYX", [2.0, 0.6, -1.0])
+    >>> fig = plotting.interpolation_speed([1.0, 0, 0, 0], q1)
+    >>> [line.get_label() for line in fig.axes[0].get_lines()]
+    ['lerp', 'nlerp', 'slerp', 'Euler angles (ZYX)']
+    """
+    t = np.linspace(0.0, 1.0, samples)
+    mid = (t[:-1] + t[1:]) / 2.0
+    methods = {"lerp": lerp, "nlerp": nlerp, "slerp": quaternion.slerp,
+               "Euler angles": lambda a, b, s: euler_lerp(a, b, s, seq)}
+    fig = Figure(figsize=(6.4, 3.6), layout="constrained", facecolor=_FACE)
+    ax = _axes(fig)
+    for name, method in methods.items():
+        q = method(q0, q1, t)
+        speed = np.degrees(quaternion.angle_between(q[:-1], q[1:])) / np.diff(t)
+        style = {"lerp": ("-", 4.0), "nlerp": ("--", 1.6)}.get(name, ("-", 1.8))
+        label = f"Euler angles ({seq})" if name == "Euler angles" else name
+        ax.plot(mid, speed, style[0], lw=style[1], color=_COLORS[name], label=label)
+    ax.set_xlabel("interpolation parameter $t$", fontsize=_FONT)
+    ax.set_ylabel("angular speed (° per unit $t$)", fontsize=_FONT)
+    ax.set_xlim(0.0, 1.0)
+    ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=_FONT - 1, frameon=False)
+    return fig
+
+
+def short_path(q0: ArrayLike, q1: ArrayLike, samples: int = 201) -> Figure:
+    r"""Plot the angle turned from ``q0`` along the short and the long interpolation to ``q1``.
+
+    Short: :func:`rotors.quaternion.slerp`, which replaces :math:`q_1` by :math:`-q_1` when
+    :math:`q_0\cdot q_1 < 0`. Long: the product form :math:`q_0\exp(t\log(q_0^{*}q_1))` with
+    ``q1`` as given (meant for :math:`q_0\cdot q_1 < 0`). The curves are the running sum of
+    :func:`~rotors.quaternion.angle_between` of successive samples, in degrees: the total
+    angle the body has turned by parameter :math:`t`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import plotting, quaternion as qt
+    >>> q1 = -qt.from_axis_angle([0.0, 0.0, 1.0], np.radians(100.0))
+    >>> fig = plotting.short_path([1.0, 0, 0, 0], q1)
+    >>> [round(float(line.get_ydata()[-1]), 6) for line in fig.axes[0].get_lines()]
+    [100.0, 260.0]
+    """
+    a = np.asarray(q0, dtype=float)
+    t = np.linspace(0.0, 1.0, samples)
+    short = quaternion.slerp(a, q1, t)
+    step = quaternion.log(quaternion.mul(quaternion.conj(a), q1))
+    long = quaternion.mul(a, quaternion.exp(t[:, None] * step))
+    fig = Figure(figsize=(6.4, 3.4), layout="constrained", facecolor=_FACE)
+    ax = _axes(fig)
+    for q, label, color in ((short, "slerp (short path: $-q_1$)", "C0"),
+                            (long, r"$q_0(q_0^{*}q_1)^t$ with $q_0\cdot q_1 < 0$ (long path)", "C3")):
+        turned = np.concatenate([[0.0], np.cumsum(np.degrees(quaternion.angle_between(q[:-1], q[1:])))])
+        ax.plot(t, turned, color=color, lw=2.0, label=label)
+    ax.set_xlabel("interpolation parameter $t$", fontsize=_FONT)
+    ax.set_ylabel("angle turned so far (°)", fontsize=_FONT)
+    ax.set_xlim(0.0, 1.0)
+    ax.set_yticks(np.arange(0.0, 361.0, 60.0))
+    ax.legend(loc="upper left", fontsize=_FONT - 1)
+    return fig
+
+
+def squad_rates(keys: ArrayLike, samples_per_segment: int = 200) -> Figure:
+    r"""Plot the body angular velocity of piecewise slerp and of squad through ``keys``.
+
+    Keys sit at :math:`t = 0, 1, \dots, n-1`; the rates are :func:`body_rates` of each curve
+    sampled at ``samples_per_segment`` steps per segment, in radians per unit of :math:`t`.
+    Top panel: piecewise :func:`piecewise_slerp`; bottom: :func:`rotors.quaternion.squad`. One
+    line per component :math:`\omega_x, \omega_y, \omega_z`; dashed vertical lines at the keys.
+
+    Examples
+    --------
+    >>> from rotors import plotting, quaternion as qt
+    >>> keys = qt.from_euler("ZYX", [[0, 0, 0], [1.0, 0.3, 0], [1.5, -0.4, 0.8], [2.5, 0, 0.2]])
+    >>> fig = plotting.squad_rates(keys)
+    >>> [len(ax.get_lines()) for ax in fig.axes]
+    [7, 7]
+    """
+    n = len(np.asarray(keys))
+    t = np.linspace(0.0, n - 1.0, (n - 1) * samples_per_segment + 1)
+    dt = t[1] - t[0]
+    mid = (t[:-1] + t[1:]) / 2.0
+    fig = Figure(figsize=(6.4, 4.8), layout="constrained", facecolor=_FACE)
+    top = _axes(fig, 2, 1, 1)
+    bottom = _axes(fig, 2, 1, 2, sharex=top)
+    for ax, curve, title in ((top, piecewise_slerp, "piecewise slerp"), (bottom, quaternion.squad, "squad")):
+        omega = body_rates(curve(keys, t), dt)
+        for n_axis, name in enumerate("xyz"):
+            ax.plot(mid, omega[:, n_axis], color=f"C{n_axis}", lw=1.8, label=rf"$\omega_{name}$")
+        for key in range(n):
+            ax.axvline(key, color=_GUIDE, ls="--", lw=0.9)
+        ax.set_title(title, fontsize=_FONT + 1)
+        ax.set_ylabel("rad per unit $t$", fontsize=_FONT)
+    top.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=_FONT - 1, frameon=False)
+    bottom.set_xlabel("parameter $t$ (keys at whole numbers)", fontsize=_FONT)
+    bottom.set_xticks(np.arange(n))
+    return fig
+
+
+def small_angle_error(angles: ArrayLike, axis: ArrayLike = (2.0, -3.0, 6.0)) -> Figure:
+    r"""Plot how far the small-angle form :math:`[1, \delta\boldsymbol{\theta}/2]` is from the exact rotor, on log scales.
+
+    For each angle :math:`\theta` and :math:`\delta\boldsymbol{\theta} = \theta\mathbf{u}`
+    (``axis`` normalised): the distance :math:`|e^{[0, \delta\boldsymbol{\theta}/2]} -
+    [1, \delta\boldsymbol{\theta}/2]|` of the quaternions, and the angle
+    :func:`~rotors.quaternion.angle_between` the exact rotor and the (normalised) small-angle
+    form, both in radians. Wide pale guides :math:`\theta^2/8` and :math:`\theta^3/12`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import plotting
+    >>> fig = plotting.small_angle_error(np.logspace(-3, 0, 4))
+    >>> [line.get_label() for line in fig.axes[0].get_lines()][:2]
+    ['quaternion distance', 'rotation angle error']
+    """
+    theta = np.asarray(angles, dtype=float)
+    u = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    half = theta[:, None] * u / 2.0
+    exact = quaternion.exp(quaternion.pure(half))
+    approx = np.concatenate([np.ones_like(theta)[:, None], half], axis=-1)
+    distance = np.linalg.norm(exact - approx, axis=-1)
+    angle = quaternion.angle_between(exact, approx)
+    fig = Figure(figsize=(6.0, 3.8), layout="constrained", facecolor=_FACE)
+    ax = _axes(fig)
+    ax.loglog(theta, distance, "o-", ms=3.5, color="C0", lw=1.6, label="quaternion distance")
+    ax.loglog(theta, angle, "s-", ms=3.5, color="C3", lw=1.6, label="rotation angle error")
+    ax.loglog(theta, theta**2 / 8.0, "-", color="0.8", lw=6.0, zorder=0, label=r"guides $\theta^2/8$, $\theta^3/12$")
+    ax.loglog(theta, theta**3 / 12.0, "-", color="0.8", lw=6.0, zorder=0)
+    ax.set_xlabel(r"rotation angle $\theta = |\delta\boldsymbol{\theta}|$ (rad)", fontsize=_FONT)
+    ax.set_ylabel("error (rad)", fontsize=_FONT)
+    ax.legend(loc="upper left", fontsize=_FONT - 1)
+    return fig
+
+
+def gyro_integration(t: ArrayLike, truth: ArrayLike, estimates: Mapping[str, ArrayLike]) -> Figure:
+    r"""Plot the norm drift and the attitude error of integrated attitudes against the truth.
+
+    Top panel: :math:`|q_k| - 1` of each estimate over time ``t`` (seconds). Bottom panel: the
+    attitude error :func:`~rotors.quaternion.angle_between` ``truth`` and each estimate, in
+    degrees, on a log scale (errors below :math:`10^{-12}` degrees are drawn at that floor).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import plotting, quaternion as qt
+    >>> t = np.linspace(0.0, 1.0, 11)
+    >>> truth = qt.from_axis_angle([0.0, 0.0, 1.0], t)
+    >>> fig = plotting.gyro_integration(t, truth, {"scaled": 1.5 * truth})
+    >>> float(fig.axes[0].get_lines()[0].get_ydata()[-1])
+    0.5
+    """
+    time = np.asarray(t, dtype=float)
+    fig = Figure(figsize=(6.4, 5.0), layout="constrained", facecolor=_FACE)
+    top = _axes(fig, 2, 1, 1)
+    bottom = _axes(fig, 2, 1, 2, sharex=top)
+    styles = ("-", "--", "-", ":")
+    widths = (3.2, 1.6, 1.8, 1.8)
+    for n, (name, q) in enumerate(estimates.items()):
+        est = np.asarray(q, dtype=float)
+        color = f"C{n}"
+        top.plot(time, quaternion.norm(est) - 1.0, styles[n % 4], lw=widths[n % 4], color=color, label=name)
+        error = np.degrees(quaternion.angle_between(truth, est))
+        bottom.semilogy(time, np.maximum(error, 1e-12), styles[n % 4], lw=widths[n % 4], color=color, label=name)
+    top.set_ylabel("$|q| - 1$", fontsize=_FONT)
+    top.set_title("norm drift", fontsize=_FONT + 1)
+    bottom.set_ylabel("attitude error (°)", fontsize=_FONT)
+    bottom.set_title("angle between estimate and truth", fontsize=_FONT + 1)
+    bottom.set_xlabel("time (s)", fontsize=_FONT)
+    top.legend(loc="upper left", fontsize=_FONT - 1)
+    return fig

@@ -1,0 +1,153 @@
+r"""Smooth interpolation through several key orientations (chapter 8), re-exported by :mod:`rotors.quaternion`.
+
+Piecewise :func:`~rotors.quaternion.slerp` through keys :math:`q_0, q_1, \dots` turns about a
+fixed axis at constant speed on each segment, so its angular velocity jumps at every key.
+Shoemake's *squad* (spherical quadrangle) interpolation replaces each segment by a spherical
+cubic built from three slerps, with inner control points
+
+.. math::
+
+    a_i = q_i \exp\!\Big(-\tfrac14\big(\log(q_i^{*}q_{i+1}) + \log(q_i^{*}q_{i-1})\big)\Big),
+
+chosen so that the curve passes through every key with the same tangent on both sides (it is
+:math:`C^1`), and
+
+.. math::
+
+    \operatorname{squad}(h) = \operatorname{slerp}\big(\operatorname{slerp}(q_i, q_{i+1}, h),\;
+    \operatorname{slerp}(a_i, a_{i+1}, h),\; 2h(1-h)\big), \qquad 0 \le h \le 1 .
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _checks
+from ._interpolate import exp, log, slerp
+
+__all__ = ["squad", "squad_controls"]
+
+
+def _conj(q: np.ndarray) -> np.ndarray:
+    return q * np.array([1.0, -1.0, -1.0, -1.0])
+
+
+def _mul(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Hamilton product of (n, 4) rows, without the checks of the public ``mul`` (unit rows here)."""
+    s1, u1 = p[..., :1], p[..., 1:]
+    s2, u2 = q[..., :1], q[..., 1:]
+    scalar = s1 * s2 - np.einsum("...i,...i->...", u1, u2)[..., None]
+    vector = s1 * u2 + s2 * u1 + np.cross(u1, u2)
+    return np.concatenate([scalar, vector], axis=-1)
+
+
+def _aligned_keys(keys: ArrayLike) -> np.ndarray:
+    """Return the keys as unit rows, each sign chosen so that its dot product with the previous is >= 0."""
+    arr = _checks.quaternion(keys, "keys")
+    if arr.ndim != 2 or arr.shape[0] < 2:
+        raise ValueError(f"keys must have shape (n, 4) with n >= 2, got shape {arr.shape}")
+    unit = _checks.unit_rows(_checks.nonzero_quaternion(arr, "keys")[0])
+    steps = np.where(np.einsum("ij,ij->i", unit[:-1], unit[1:]) < 0.0, -1.0, 1.0)
+    signs = np.concatenate([[1.0], np.cumprod(steps)])
+    return unit * signs[:, None]
+
+
+def squad_controls(keys: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    r"""Return the sign-aligned unit keys and squad's inner control points.
+
+    Each key is normalised and, where its dot product with the previous (aligned) key is
+    negative, replaced by its negative (the same rotation), so that every segment takes the
+    short path. The control points are
+    :math:`a_i = q_i \exp(-\tfrac14(\log(q_i^{*}q_{i+1}) + \log(q_i^{*}q_{i-1})))` for the
+    inner keys and :math:`a_0 = q_0`, :math:`a_{n-1} = q_{n-1}` at the two ends.
+
+    Parameters
+    ----------
+    keys : array_like, shape (n, 4), n >= 2, nonzero
+
+    Returns
+    -------
+    (keys, controls) : two ndarrays of shape (n, 4)
+
+    Raises
+    ------
+    ValueError
+        If ``keys`` does not have shape (n, 4) with n >= 2, has a zero row, NaN or inf.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import quaternion as qt
+    >>> keys = qt.from_axis_angle([0.0, 0.0, 1.0], [0.0, 0.5, 1.0])
+    >>> aligned, controls = qt.squad_controls(keys)
+    >>> bool(np.allclose(controls, aligned))   # keys on one great circle, evenly spaced
+    True
+    """
+    q = _aligned_keys(keys)
+    controls = q.copy()
+    if len(q) > 2:
+        inner = q[1:-1]
+        back = _conj(inner)
+        tangent = log(_mul(back, q[2:])) + log(_mul(back, q[:-2]))
+        controls[1:-1] = _mul(inner, exp(-0.25 * tangent))
+    return q, controls
+
+
+def squad(keys: ArrayLike, t: ArrayLike) -> np.ndarray:
+    r"""Interpolate smoothly through key orientations: Shoemake's squad, keys at ``t = 0, 1, ..., n-1``.
+
+    Key :math:`q_i` is reached at :math:`t = i`. On the segment :math:`i \le t \le i + 1`, with
+    :math:`h = t - i`,
+
+    .. math::
+
+        q(t) = \operatorname{slerp}\big(\operatorname{slerp}(q_i, q_{i+1}, h),\;
+        \operatorname{slerp}(a_i, a_{i+1}, h),\; 2h(1-h)\big),
+
+    where :math:`a_i` are the control points of :func:`squad_controls`. The curve consists of
+    unit quaternions, passes through every (sign-aligned) key, and has the same derivative on
+    both sides of each inner key (it is :math:`C^1`), so the angular velocity has no jumps
+    there, unlike piecewise slerp. Between the keys it turns about a varying axis. With only
+    two keys it is the slerp of the two.
+
+    Parameters
+    ----------
+    keys : array_like, shape (n, 4), n >= 2, nonzero
+        Key orientations; normalised, and each sign chosen to continue the short path from
+        the previous key.
+    t : array_like, shape (...)
+        Parameters in :math:`[0, n-1]`.
+
+    Returns
+    -------
+    ndarray, shape t.shape + (4,)
+        Unit quaternions; at ``t = i`` the aligned key :math:`\pm q_i / |q_i|`.
+
+    Raises
+    ------
+    ValueError
+        If ``keys`` does not have shape (n, 4) with n >= 2, has a zero row, NaN or inf; if
+        ``t`` is not finite or lies outside :math:`[0, n-1]`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import quaternion as qt
+    >>> keys = qt.from_axis_angle([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], 1.0)
+    >>> q = qt.squad(keys, [0.0, 1.0, 2.0])
+    >>> bool(np.allclose(q, keys))   # through every key
+    True
+    >>> np.round(qt.norm(qt.squad(keys, [0.3, 1.6])), 12)
+    array([1., 1.])
+    """
+    q, a = squad_controls(keys)
+    tt = _checks.finite(t, "t")
+    last = len(q) - 1
+    if np.any((tt < 0.0) | (tt > last)):
+        raise ValueError(f"t must lie in [0, {last}] (one unit per segment between {last + 1} keys)")
+    i = np.minimum(np.floor(tt).astype(np.intp), last - 1)
+    h = tt - i
+    outer = slerp(q[i], q[i + 1], h)
+    inner = slerp(a[i], a[i + 1], h)
+    return slerp(outer, inner, 2.0 * h * (1.0 - h))
