@@ -1,10 +1,20 @@
 r"""Machine-checked identities: :func:`is_identity` decides the book's theorems.
 
 Every theorem in the book is followed by a cell that asserts it with :func:`is_identity`. The
-checker must never accept a false identity, so it answers ``True`` only when two independent
-tests agree, and a ``True`` always rests on exact algebra, never on sampling alone:
+checker must never accept a false identity, so a ``True`` always rests on exact algebra, never
+on sampling alone. A call runs in three steps, in this order:
 
-1. **Exactly, by algebra.** Trigonometric functions of symbolic angles are expanded into sines
+0. **Refusals.** Sides that are not expressions, or that contain conditions, infinities or
+   undefined functions, raise ``ValueError``; so does a side with a denominator that is zero
+   wherever the constraints hold, such as :math:`(1 - \cos^2 x - \sin^2 x)/(\sin^2 x + \cos^2 x - 1)`.
+   Such a side is defined nowhere, and "equal wherever both sides are defined" would be vacuous.
+1. **Numerically, at a few fixed points.** Both sides are evaluated by mpmath with 60 digits
+   at three pseudo-random points (a fixed seed, so every run sees the same points; unit
+   vectors are placed on the sphere). If they differ there by more than about :math:`10^{-40}`
+   (relative), the points are evaluated again with 400 digits, for identities whose terms
+   cancel beyond 40 digits such as :math:`(x + 10^{30})^2 - 10^{60}`; a difference that
+   remains means ``False`` at once, without the algebra.
+2. **Exactly, by algebra.** Trigonometric functions of symbolic angles are expanded into sines
    and cosines of a few base angles, each ``cos`` and ``sin`` becomes a variable :math:`C, S`
    with :math:`C^2 + S^2 = 1`, the imaginary unit becomes a variable with :math:`i^2 = -1`, and
    each unit vector :math:`(k_1, \dots, k_n)` gets :math:`k_1^2 + \dots + k_n^2 = 1` (which also
@@ -12,17 +22,22 @@ tests agree, and a ``True`` always rests on exact algebra, never on sampling alo
    the difference of the two sides is then a polynomial, reduced modulo these relations. Their
    leading terms :math:`C^2, i^2, k_1^2` are pairwise coprime, so the relations already form a
    Gröbner basis: the remainder is a normal form, zero exactly when the difference vanishes for
-   all real values satisfying the constraints.
-2. **Numerically, at random points** that satisfy the constraints, evaluated with 60 digits by
-   mpmath: an independent check that catches a false identity even if step 1 had a bug. Where
-   the two sides cancel beyond those digits, as in :math:`(x + 10^{30})^2 - 10^{60}`, and the
-   algebra proves the identity, the points are evaluated again with 400 digits.
+   all real values satisfying the constraints. Only a zero remainder gives ``True``.
 
-The decision is complete for polynomials in the symbols, ``i``, and ``sin``/``cos``/``tan``/
-``exp(i·)`` of rational combinations of the angles. Other functions (``exp`` of a real
-argument, ``sqrt`` of a non-constant, ``Abs``, ...) are treated as independent unknowns: a
-``True`` is still a proof, while a ``False`` may then mean "not provable this way". A numerical
-constant that sympy cannot show to be zero counts as nonzero, for the same reason.
+What the answers mean:
+
+- ``True``: the two sides are equal at every real point (satisfying the constraints) where both
+  are defined. This is a proof, whatever the expressions.
+- ``False`` is a decision (the identity fails somewhere) for polynomials and quotients of
+  polynomials in the symbols, ``i``, and ``sin``/``cos`` of rational combinations of the angle
+  symbols, plus constants such as :math:`\pi/6` whose sine and cosine sympy evaluates exactly;
+  ``tan``, ``cot``, ``sec``, ``csc``, ``exp(i·)`` and hyperbolic functions are first rewritten
+  into that form. Outside this class ``False`` only means "not proved": other functions
+  (``exp`` of a real argument, ``sqrt`` of a non-constant, ``Abs``, ...) are treated as
+  independent unknowns, and ``sin``/``cos`` of an argument that is not such a combination
+  (``sin(a*b)``, ``sin(1)``) as a pair with only :math:`C^2 + S^2 = 1` between them, so :math:`\sqrt{1 - \sin^2 x}` against
+  :math:`|\cos x|`, a true identity, gives ``False``. A numerical constant that sympy cannot
+  show to be zero counts as nonzero, for the same reason.
 """
 
 from __future__ import annotations
@@ -36,6 +51,11 @@ import mpmath
 import sympy as sp
 from sympy.algebras.quaternion import Quaternion
 from sympy.core.function import AppliedUndef
+from sympy.polys.fields import FracField
+from sympy.polys.orderings import lex
+from sympy.polys.rings import PolyRing
+
+from ._radicals import Radicals
 
 __all__ = ["is_identity", "vector", "quaternion"]
 
@@ -46,6 +66,7 @@ _MAX_MULTIPLE = 64  # sin(n phi) for |n| up to this is expanded in sin(phi), cos
 _UNSUPPORTED = (sp.Derivative, sp.Integral, sp.Subs, sp.Sum, sp.Product, sp.Limit, sp.Order,
                 sp.polys.rootoftools.RootOf, sp.RootSum)
 _SAMPLES = 3
+_MAX_DRAWS = 100  # draws to find _SAMPLES points where the nonnegative expressions are >= 0
 #: Assumptions a symbol may carry: none, or "real". Others (positive, integer, ...) let sympy
 #: simplify while an expression is built, which "for all real values" would not allow.
 _ALLOWED_ASSUMPTIONS = (sp.Symbol("x").assumptions0, sp.Symbol("x", real=True).assumptions0)
@@ -135,7 +156,15 @@ def _unit_components(vectors: Iterable[object]) -> list[tuple[sp.Symbol, ...]]:
     return result
 
 
-def is_identity(lhs: object, rhs: object, *, unit: Iterable[object] = ()) -> bool:
+def is_identity(
+    lhs: object,
+    rhs: object,
+    *,
+    unit: Iterable[object] = (),
+    nonnegative: Iterable[object] = (),
+    constraints: Iterable[object] = (),
+    differentiate: bool = False,
+) -> bool:
     r"""Decide whether ``lhs == rhs`` for all real values of their symbols.
 
     Parameters
@@ -151,16 +180,21 @@ def is_identity(lhs: object, rhs: object, *, unit: Iterable[object] = ()) -> boo
     Returns
     -------
     bool
-        ``True`` if the identity holds wherever both sides are defined (an exact proof);
-        ``False`` if it fails somewhere, or if it involves functions the algebra treats as
-        unknowns and cannot be shown.
+        ``True`` if the identity holds at every real point where both sides are defined (an
+        exact proof, for any expressions). ``False`` if it fails somewhere, which is decided for
+        polynomials and quotients of polynomials in the symbols, ``i``, and sines and cosines of
+        rational combinations of the angles; outside that class (``sqrt`` of a non-constant,
+        ``Abs``, ``exp`` of a real argument, ...) ``False`` only means "not proved". The
+        numerical check at three fixed pseudo-random points runs first, and a mismatch there
+        returns ``False`` without the algebra (see the module documentation).
 
     Raises
     ------
     ValueError
         If the sides have different shapes, are not sympy expressions, contain conditions,
         undefined functions, infinities or NaN, symbols with assumptions other than real, or a
-        unit vector is not made of distinct symbols.
+        unit vector is not made of distinct symbols; or if a side is undefined everywhere,
+        because one of its denominators is zero for all values that satisfy the constraints.
 
     Examples
     --------
@@ -176,59 +210,183 @@ def is_identity(lhs: object, rhs: object, *, unit: Iterable[object] = ()) -> boo
     False
     >>> symbolic.is_identity(k.dot(k), 1, unit=[k])
     True
+    >>> x = sp.Symbol("x", real=True)
+    >>> symbolic.is_identity((1 - sp.cos(x)) / sp.sin(x), sp.sin(x) / (1 + sp.cos(x)))
+    True
+    >>> symbolic.is_identity(sp.sqrt(1 - sp.sin(x)**2), sp.Abs(sp.cos(x)))  # true, not proved
+    False
     """
+    if differentiate:
+        lhs, rhs = _differentiated(lhs), _differentiated(rhs)
     left, right = _as_matrix(lhs, "lhs"), _as_matrix(rhs, "rhs")
     if left.shape != right.shape:
         raise ValueError(f"the two sides have different shapes: {left.shape} and {right.shape}")
     units = _unit_components(unit)
-    real = {s: sp.Dummy(s.name, real=True) for s in (left.free_symbols | right.free_symbols)}
+    assumed = [_as_scalar(e, "nonnegative") for e in nonnegative]
+    zeros = [_as_scalar(e, "constraints") for e in constraints]
+    extra = sp.Tuple(*assumed, *zeros).free_symbols
+    real = {s: sp.Dummy(s.name, real=True) for s in (left.free_symbols | right.free_symbols | extra)}
     real.update({s: sp.Dummy(s.name, real=True) for comps in units for s in comps if s not in real})
     left, right = left.xreplace(real), right.xreplace(real)
     units = [tuple(real[s] for s in comps) for comps in units]
+    assumed, zeros = [e.xreplace(real) for e in assumed], [e.xreplace(real) for e in zeros]
+    assumptions = (assumed, zeros) if assumed or zeros else ()
+    _check_defined(left, units, "lhs", *assumptions)
+    _check_defined(right, units, "rhs", *assumptions)
     pairs = list(zip(left, right))
-    if _numerically_equal(pairs, units) or _numerically_equal(pairs, units, digits=_MORE_DIGITS):
+    if zeros:  # random points do not satisfy the constraints: the algebra alone decides
+        return _algebraically_zero_all(pairs, units, *assumptions)
+    if _numerically_equal(pairs, units, nonnegative=assumed) or _numerically_equal(
+        pairs, units, digits=_MORE_DIGITS, nonnegative=assumed
+    ):
         # (the second look: a true identity whose terms cancel beyond 40 digits)
-        return _algebraically_zero_all(pairs, units)
+        return _algebraically_zero_all(pairs, units, *assumptions)
     return False
 
 
-def _algebraically_zero_all(pairs: list[tuple[sp.Expr, sp.Expr]], units: list[tuple[sp.Symbol, ...]]) -> bool:
-    return all(_algebraically_zero(a - b, units) for a, b in pairs)
+def _as_scalar(item: object, name: str) -> sp.Expr:
+    """One entry of ``nonnegative`` or ``constraints`` as an expression (``Eq(a, b)`` as ``a - b``)."""
+    if isinstance(item, sp.Equality) and name == "constraints":
+        item = item.lhs - item.rhs
+    matrix = _as_matrix(item, name)
+    if matrix.shape != (1, 1):
+        raise ValueError(f"each entry of {name} must be a scalar expression, got {item!r}")
+    return matrix[0, 0]
+
+
+def _differentiated(side: object) -> object:
+    """``side`` with every ``Derivative`` evaluated; a derivative of a Quaternion or Matrix entry by entry."""
+    if isinstance(side, sp.Derivative) and isinstance(side.expr, (Quaternion, sp.MatrixBase)):
+        inner, variables = side.expr, side.variable_count
+        if isinstance(inner, Quaternion):
+            return Quaternion(*(sp.Derivative(c, *variables).doit() for c in (inner.a, inner.b, inner.c, inner.d)))
+        return inner.applyfunc(lambda c: sp.Derivative(c, *variables).doit())
+    if isinstance(side, Quaternion):
+        return Quaternion(*(_differentiated(c) for c in (side.a, side.b, side.c, side.d)))
+    if isinstance(side, sp.MatrixBase):
+        return side.applyfunc(_differentiated)
+    if isinstance(side, sp.Basic):
+        return side.replace(lambda e: isinstance(e, sp.Derivative), lambda e: e.doit())
+    return side
+
+
+def _check_defined(
+    side: sp.Matrix,
+    units: list[tuple[sp.Symbol, ...]],
+    name: str,
+    nonnegative: Iterable[sp.Expr] = (),
+    constraints: Iterable[sp.Expr] = (),
+) -> None:
+    """Raise ValueError if a denominator of ``side`` is zero wherever the constraints hold.
+
+    Such a side is defined nowhere, so "equal wherever both sides are defined" would hold
+    vacuously: ``(1 - cos(x)**2 - sin(x)**2)/(sin(x)**2 + cos(x)**2 - 1)`` would equal anything.
+    Every base of a negative power (after ``tan``, ``sec``, ... become quotients of ``sin`` and
+    ``cos``) is reduced by the same algebra that decides identities.
+    """
+    seen: set[sp.Expr] = set()
+    for entry in side:
+        rewritten = _to_sin_cos(entry)
+        if rewritten.has(sp.zoo, sp.nan):  # a quotient that collapsed to 1/0 on rewriting
+            raise ValueError(f"{name} is undefined everywhere: it divides by zero ({_shown(entry)})")
+        powers = rewritten.atoms(sp.Pow)
+        bases = {p.base for p in powers if p.exp.is_negative} - seen
+        seen |= bases  # each denominator once, however many entries share it
+        for base in bases:
+            if _algebraically_zero(base, units, nonnegative, constraints):
+                raise ValueError(
+                    f"{name} is undefined everywhere: its denominator {_shown(base)} is zero "
+                    "for all values satisfying the constraints"
+                )
+
+
+def _shown(expr: sp.Expr) -> sp.Expr:
+    """``expr`` with the checker's real dummies printed under the caller's symbol names."""
+    return expr.xreplace({d: sp.Symbol(d.name) for d in expr.atoms(sp.Dummy)})
+
+
+def _algebraically_zero_all(
+    pairs: list[tuple[sp.Expr, sp.Expr]],
+    units: list[tuple[sp.Symbol, ...]],
+    nonnegative: Iterable[sp.Expr] = (),
+    constraints: Iterable[sp.Expr] = (),
+) -> bool:
+    return all(_algebraically_zero(a - b, units, nonnegative, constraints) for a, b in pairs)
 
 
 # --- step 1: exact decision ------------------------------------------------------------------
 
 
 class _Relations:
-    """Polynomial relations ``leading**2 + ... = 0`` in fresh or given variables, with their order."""
+    """Polynomial relations ``leading**n + ... = 0`` in fresh or given variables, with their order.
+
+    The variables are ordered for lex order: the leading variable of each relation first (newer
+    radicals before everything they are built from), then the rest. The relations the checker
+    makes have pairwise coprime leading terms (:math:`C^2, i^2, k_1^2, r^2, ...`) and so form a
+    Gröbner basis as they stand; when a relation breaks that (a radical with a denominator, a
+    caller's constraint), :meth:`basis` computes a true Gröbner basis with ``sympy.groebner``.
+    """
 
     def __init__(self) -> None:
         self.polys: list[sp.Expr] = []
         self.leading: list[sp.Symbol] = []
         self.trailing: list[sp.Symbol] = []
+        self._basis: list[sp.Expr] | None = None
 
-    def add(self, leading: sp.Symbol, trailing: tuple[sp.Symbol, ...], poly: sp.Expr) -> None:
+    def add(self, leading: sp.Symbol, trailing: tuple[sp.Symbol, ...], poly: sp.Expr, *, front: bool = False) -> None:
         self.polys.append(poly)
-        self.leading.append(leading)
+        if front:
+            self.leading.insert(0, leading)
+        else:
+            self.leading.append(leading)
         self.trailing.extend(trailing)
+        self._basis = None
 
     def unit(self, comps: tuple[sp.Symbol, ...]) -> None:
         self.add(comps[0], comps[1:], sum(c**2 for c in comps) - 1)
 
+    def constraint(self, poly: sp.Expr) -> None:
+        """A caller's relation ``poly = 0``, with no designated leading variable."""
+        self.polys.append(poly)
+        self.trailing.extend(sorted(poly.free_symbols, key=str))
+        self._basis = None
+
     def gens(self, expr: sp.Expr) -> list[sp.Expr]:
-        """Generators for lex order: leading variables first, so each relation's leading term is a square."""
+        """Generators for lex order: leading variables first, so each relation's leading term is a power."""
         others = list(sp.Poly(expr).gens) if expr.free_symbols else []
         return list(dict.fromkeys(self.leading + self.trailing + others))
+
+    def basis(self) -> list[sp.Expr]:
+        """The relations as a Gröbner basis for lex order in :meth:`gens`."""
+        if self._basis is None:
+            gens = self.gens(sp.Add(*self.polys))
+            leads = [sp.Poly(p, *gens).monoms(order="lex")[0] for p in self.polys]
+            coprime = all(
+                not any(x and y for x, y in zip(m, n)) for i, m in enumerate(leads) for n in leads[i + 1:]
+            )
+            self._basis = self.polys if coprime else list(sp.groebner(self.polys, *gens, order="lex").exprs)
+            if any(not g.free_symbols for g in self._basis):  # 1 is in the ideal
+                raise ValueError("the constraints contradict each other: no point satisfies them all")
+        return self._basis
 
     def remainder(self, expr: sp.Expr) -> sp.Expr:
         if not self.polys or not expr.free_symbols:
             return expr
-        _, rem = sp.reduced(expr, self.polys, *self.gens(expr), order="lex")
-        return rem
+        basis = self.basis()
+        gens = self.gens(expr)
+        try:  # sparse polynomial arithmetic over QQ: much faster than sympy expressions
+            ring = PolyRing(gens, sp.QQ, lex)
+            return ring.from_expr(expr).rem([ring.from_expr(g) for g in basis]).as_expr()
+        except (ValueError, sp.polys.polyerrors.CoercionFailed):  # irrational coefficients
+            _, rem = sp.reduced(expr, basis, *gens, order="lex")
+            return rem
 
 
 def _to_sin_cos(expr: sp.Expr) -> sp.Expr:
     """Rewrite tan, cot, sec, csc with sin and cos, hyperbolic functions and exp(a + ib) with exp and sin, cos."""
+    present = {type(f) for f in expr.atoms(sp.Function)}
+    if not present & {sp.tan, sp.cot, sp.sec, sp.csc, sp.sinh, sp.cosh, sp.tanh, sp.exp}:
+        return expr  # nothing to rewrite (a walk over a large matrix entry costs)
     expr = expr.replace(sp.tan, lambda x: sp.sin(x) / sp.cos(x))
     expr = expr.replace(sp.cot, lambda x: sp.cos(x) / sp.sin(x))
     expr = expr.replace(sp.sec, lambda x: 1 / sp.cos(x))
@@ -265,50 +423,69 @@ def _reduce_radicands(expr: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.E
     return expr.replace(lambda e: isinstance(e, sp.Pow), reduce_base)
 
 
-def _linear_part(arg: sp.Expr, angles: set[sp.Symbol]) -> tuple[dict[sp.Symbol, sp.Rational], sp.Expr] | None:
-    """Return ``({angle: rational coefficient}, constant)`` if ``arg`` is such a combination, else None.
+def _linear_part(arg: sp.Expr, angles: set[sp.Symbol]) -> tuple[dict[sp.Expr, sp.Rational], sp.Expr] | None:
+    """Return ``({monomial: rational coefficient}, constant)`` if ``arg`` is a polynomial in the angles, else None.
 
-    Each term must be literally a rational times one angle symbol, or free of symbols: the
-    coefficients are read, never simplified, so the expansion uses exactly these numbers.
+    The argument must be a sum of terms, each literally a rational times a product of powers of
+    angle symbols (``t*Omega``, ``a**2``), or free of symbols: the coefficients are read, never
+    simplified, so the expansion uses exactly these numbers. Each monomial is a base angle of
+    its own, so ``sin((1 - t)*Omega)`` is expanded in ``Omega`` and ``t*Omega``.
     """
-    coeffs: dict[sp.Symbol, sp.Rational] = {}
+    coeffs: dict[sp.Expr, sp.Rational] = {}
     constant = sp.Integer(0)
     for term in sp.Add.make_args(sp.expand(arg)):
         if not term.free_symbols:
             constant += term
             continue
-        c, sym = term.as_coeff_Mul()
-        if not (c.is_Rational and sym in angles):
+        c, monomial = term.as_coeff_Mul()
+        factors = [f.as_base_exp() for f in sp.Mul.make_args(monomial)]
+        if not (c.is_Rational and all(b in angles and e.is_Integer and e > 0 for b, e in factors)):
             return None
-        coeffs[sym] = coeffs.get(sym, sp.Integer(0)) + c
+        coeffs[monomial] = coeffs.get(monomial, sp.Integer(0)) + c
     return coeffs, constant
 
 
-def _algebraically_zero(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> bool:
-    """Decide whether ``diff`` vanishes under the trig, i and unit-vector relations."""
+def _algebraically_zero(
+    diff: sp.Expr,
+    units: list[tuple[sp.Symbol, ...]],
+    nonnegative: Iterable[sp.Expr] = (),
+    constraints: Iterable[sp.Expr] = (),
+) -> bool:
+    """Decide whether ``diff`` vanishes under the trig, i, unit-vector, root and caller's relations."""
     try:
-        return _normal_form(diff, units) == 0
+        return _normal_form(diff, units, nonnegative, constraints) == 0
     except (sp.PolynomialError, sp.polys.polyerrors.GeneratorsError):
         return False  # an expression the polynomial algebra cannot represent: not proved
 
 
-def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
-    """Return the remainder of the numerator of ``diff`` modulo all relations (0 iff an identity)."""
-    diff = _to_sin_cos(_reduce_radicands(sp.sympify(diff), units))
+def _normal_form(
+    diff: sp.Expr,
+    units: list[tuple[sp.Symbol, ...]],
+    nonnegative: Iterable[sp.Expr] = (),
+    constraints: Iterable[sp.Expr] = (),
+) -> sp.Expr:
+    """Return the remainder of the numerator of ``diff`` modulo all relations (0 iff an identity).
+
+    ``nonnegative`` and ``constraints`` (expressions assumed ``>= 0`` and ``= 0``) go through the
+    same rewriting as ``diff``, so that their angles, roots and absolute values are the same
+    variables.
+    """
+    nonnegative, constraints = tuple(nonnegative), tuple(constraints)
+    whole = _to_sin_cos(_reduce_radicands(sp.Tuple(sp.sympify(diff), *nonnegative, *constraints), units))
     unit_symbols = {s for comps in units for s in comps}
-    angles = diff.free_symbols - unit_symbols
-    trig = diff.atoms(sp.sin, sp.cos)
+    angles = whole.free_symbols - unit_symbols
+    trig = whole.atoms(sp.sin, sp.cos)
+    real = set(whole.free_symbols)  # the caller's symbols are real
 
     # base angles: theta = L * phi with L the lcm of the denominators of theta's coefficients,
     # so that every argument is an integer combination of base angles plus a constant
     linear = {f: _linear_part(f.args[0], angles) for f in trig}
-    denominators: dict[sp.Symbol, list[int]] = {}
+    denominators: dict[sp.Expr, list[int]] = {}
     for part in linear.values():
         for sym, c in (part[0] if part else {}).items():
             denominators.setdefault(sym, []).append(int(c.q))
-    base = {sym: sp.Dummy(f"{sym.name}_base", real=True) for sym in denominators}
+    base = {sym: sp.Dummy(f"{sym}_base", real=True) for sym in denominators}
     scale = {sym: reduce(lcm, dens, 1) for sym, dens in denominators.items()}
-    rescale = {sym: scale[sym] * base[sym] for sym in base}
     # an argument that is not linear (sin(a*b), ...), or a multiple beyond _MAX_MULTIPLE, is an
     # angle of its own: still sound, only its relation to other angles is not used
     opaque: dict[sp.Expr, sp.Symbol] = {}
@@ -316,12 +493,14 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
     relations = _Relations()
     cos_sin: dict[sp.Expr, tuple[sp.Symbol, sp.Symbol]] = {}
 
-    def pair(angle: sp.Expr) -> tuple[sp.Symbol, sp.Symbol]:
+    def pair(angle: sp.Expr, is_real: bool = True) -> tuple[sp.Symbol, sp.Symbol]:
         """The variables (C, S) standing for cos and sin of ``angle``, with C^2 + S^2 = 1."""
         if angle not in cos_sin:
             c, s = sp.Dummy("C"), sp.Dummy("S")
             relations.add(c, (s,), c**2 + s**2 - 1)
             cos_sin[angle] = (c, s)
+            if is_real:
+                real.update((c, s))
         return cos_sin[angle]
 
     def multiples(f: sp.Expr) -> tuple[list[tuple[int, sp.Symbol]], sp.Expr]:
@@ -331,7 +510,7 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
             terms = [(int(c * scale[sym]), base[sym]) for sym, c in part[0].items() if c != 0]
             if all(abs(n) <= _MAX_MULTIPLE for n, _ in terms):
                 return terms, part[1]
-        angle = opaque.setdefault(f.args[0], sp.Dummy("angle", real=True))
+        angle = opaque.setdefault(f.args[0], sp.Dummy("angle"))
         return [(1, angle)], sp.Integer(0)
 
     def expand(f: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
@@ -344,7 +523,7 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
         terms, constant = multiples(f)
         cos_total, sin_total = sp.Integer(1), sp.Integer(0)
         for n, phi in terms:
-            c, s = pair(phi)
+            c, s = pair(phi, bool(phi in base.values() or f.args[0].is_extended_real))
             m = abs(n)
             cos_n = sp.chebyshevt_poly(m, c)
             sin_n = s * sp.chebyshevu_poly(m - 1, c) * (1 if n > 0 else -1)
@@ -352,19 +531,44 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
         if constant != 0:
             cos_c, sin_c = sp.cos(constant), sp.sin(constant)
             if cos_c.atoms(sp.cos, sp.sin) or sin_c.atoms(sp.cos, sp.sin):
-                cos_c, sin_c = pair(constant)  # sin(1), cos(1): unknowns with their own relation
+                cos_c, sin_c = pair(constant, bool(constant.is_extended_real))  # sin(1): an unknown
             cos_total, sin_total = cos_total * cos_c - sin_total * sin_c, sin_total * cos_c + cos_total * sin_c
         return cos_total, sin_total
 
-    expr = diff.xreplace({f: expand(f)[0 if f.func is sp.cos else 1] for f in trig})
-    expr = expr.xreplace(rescale)
+    whole = whole.xreplace({f: expand(f)[0 if f.func is sp.cos else 1] for f in trig})
 
     imaginary = sp.Dummy("i")
     relations.add(imaginary, (), imaginary**2 + 1)
-    expr = expr.xreplace({sp.I: imaginary})
+    whole = whole.xreplace({sp.I: imaginary})
     for comps in units:
         relations.unit(comps)
 
+    # roots and absolute values: new variables with relations (see rotors._radicals)
+    radicals = Radicals(relations, lambda e: _is_zero_modulo(e, relations), relations.remainder, real)
+    expr, assumed, zeros = whole[0], whole[1:1 + len(nonnegative)], whole[1 + len(nonnegative):]
+    for zero in zeros:
+        numerator = sp.fraction(sp.together(radicals.eliminate(zero)))[0]
+        relations.constraint(sp.expand(numerator))
+    for m in assumed:
+        radicals.declare_nonnegative(radicals.eliminate(m))
+    expr = radicals.eliminate(expr)
+    return _remainder_of(expr, relations)
+
+
+def _is_zero_modulo(expr: sp.Expr, relations: _Relations) -> bool:
+    """Whether ``expr`` (in the checker's variables) reduces to zero; what cannot be read is not."""
+    try:
+        return _remainder_of(expr, relations) == 0
+    except (sp.PolynomialError, sp.polys.polyerrors.GeneratorsError):
+        return False
+
+
+def _remainder_of(expr: sp.Expr, relations: _Relations) -> sp.Expr:
+    """The remainder of the numerator of ``expr`` modulo ``relations``, with constants decided."""
+    expr = _reduce_denominators(expr, relations)
+    fast = _reduced_numerator(expr, relations)
+    if fast is not None:
+        return fast
     numerator, _ = sp.fraction(sp.together(sp.expand(expr)))
     numerator = sp.expand(numerator)
     if not numerator.free_symbols:
@@ -374,6 +578,55 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
         return remainder
     coefficients = sp.Poly(remainder, *relations.gens(remainder)).coeffs()
     return sp.Integer(0) if all(_constant_is_zero(c) for c in coefficients) else remainder
+
+
+def _reduce_denominators(expr: sp.Expr, relations: _Relations) -> sp.Expr:
+    """Replace each polynomial denominator by its remainder modulo the relations.
+
+    The two agree wherever the relations hold, and a denominator such as :math:`|pq|^2` that
+    reduces to 1 for unit quaternions then costs nothing in the fraction arithmetic.
+    """
+    replacements = {}
+    for power in expr.atoms(sp.Pow):
+        if power.exp.is_Integer and power.exp < 0 and power.base.free_symbols:
+            base = _poly_remainder(power.base, relations)
+            if base is not None and base != 0:
+                replacements[power] = base**power.exp
+    return expr.xreplace(replacements) if replacements else expr
+
+
+def _poly_remainder(poly: sp.Expr, relations: _Relations) -> sp.Expr | None:
+    """The remainder of the polynomial ``poly`` (rational coefficients), or None if it is not one."""
+    gens = list(dict.fromkeys(relations.leading + relations.trailing + sorted(poly.free_symbols, key=str)))
+    relations_basis = relations.basis()
+    try:
+        ring = PolyRing(gens, sp.QQ, lex)
+        element = ring.from_expr(poly)
+        basis = [ring.from_expr(g) for g in relations_basis]
+    except (ValueError, sp.polys.polyerrors.CoercionFailed):
+        return None
+    return element.rem(basis).as_expr() if basis else element.as_expr()
+
+
+def _reduced_numerator(expr: sp.Expr, relations: _Relations) -> sp.Expr | None:
+    """The remainder of the numerator of ``expr``, by sparse arithmetic over QQ; None if that cannot represent it.
+
+    ``expr`` must be a rational function with rational coefficients of its free symbols (no
+    ``exp(x)``, no ``sqrt(2)``); the fraction is put over one denominator and cancelled by
+    sympy's polynomial field, without expanding sympy expressions, then the numerator is
+    divided by the Gröbner basis of the relations.
+    """
+    gens = list(dict.fromkeys(relations.leading + relations.trailing + sorted(expr.free_symbols, key=str)))
+    if not gens:
+        return None
+    relations_basis = relations.basis()
+    try:
+        field = FracField(gens, sp.QQ, lex)
+        numerator = field.from_expr(expr).numer
+        basis = [field.ring.from_expr(g) for g in relations_basis]
+    except (ValueError, sp.polys.polyerrors.CoercionFailed):
+        return None
+    return numerator.rem(basis).as_expr() if basis else numerator.as_expr()
 
 
 def _constant_is_zero(value: sp.Expr) -> bool:
@@ -386,22 +639,33 @@ def _constant_is_zero(value: sp.Expr) -> bool:
 
 
 def _numerically_equal(
-    pairs: list[tuple[sp.Expr, sp.Expr]], units: list[tuple[sp.Symbol, ...]], digits: int = _DIGITS
+    pairs: list[tuple[sp.Expr, sp.Expr]],
+    units: list[tuple[sp.Symbol, ...]],
+    digits: int = _DIGITS,
+    nonnegative: Iterable[sp.Expr] = (),
 ) -> bool:
-    """Compare both sides at random real points (unit vectors on the sphere), to ``digits - 20`` digits."""
+    """Compare both sides at random real points (unit vectors on the sphere), to ``digits - 20`` digits.
+
+    With ``nonnegative`` expressions, points where one of them is negative (or not real) are
+    skipped, up to ``_MAX_DRAWS`` draws: the identity is claimed only where they are ``>= 0``.
+    """
+    conditions = list(nonnegative)
     unit_symbols = [s for comps in units for s in comps]
-    free = set().union(*(a.free_symbols | b.free_symbols for a, b in pairs))
+    free = set().union(*(a.free_symbols | b.free_symbols for a, b in pairs), *(c.free_symbols for c in conditions))
     plain = sorted(free - set(unit_symbols), key=str)
     symbols = plain + unit_symbols
     rng = random.Random(20180126)
-    flat = [side for pair in pairs for side in pair]
+    flat = [side for pair in pairs for side in pair] + conditions
     with mpmath.workdps(digits):
         tolerance = mpmath.mpf(10) ** (20 - digits)
         try:
             func = sp.lambdify(symbols, flat, modules="mpmath", cse=True)
         except Exception as exc:  # a construct that has no numerical meaning to mpmath
             raise ValueError(f"the identity cannot be evaluated numerically: {exc}") from exc
-        for _ in range(_SAMPLES):
+        accepted = 0
+        for _ in range(_MAX_DRAWS if conditions else _SAMPLES):
+            if accepted == _SAMPLES:
+                break
             values = {s: mpmath.mpf(rng.uniform(-2.0, 2.0)) for s in plain}
             for comps in units:
                 raw = [mpmath.mpf(rng.gauss(0.0, 1.0)) for _ in comps]
@@ -413,7 +677,17 @@ def _numerically_equal(
                 continue  # a pole of either side: this point says nothing
             except (NameError, TypeError, AttributeError) as exc:
                 raise ValueError(f"the identity cannot be evaluated numerically: {exc}") from exc
+            if conditions:
+                checks, results = results[len(results) - len(conditions):], results[: len(results) - len(conditions)]
+                if any(isinstance(c, mpmath.mpc) and c.imag != 0 or mpmath.re(c) < 0 for c in checks):
+                    continue  # outside the region the caller assumes
+            accepted += 1
             for a, b in zip(results[::2], results[1::2]):
                 if abs(a - b) > tolerance * (1 + max(abs(a), abs(b))):
                     return False
+    if conditions and not accepted:
+        raise ValueError(
+            f"nonnegative: no point in {_MAX_DRAWS} draws makes every expression >= 0; "
+            "an assumption that (almost) nothing satisfies would make any identity true"
+        )
     return True
