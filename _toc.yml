@@ -9,3 +9,4 @@ parts:
     numbered: true
     chapters:
       - file: chapters/06_matrix
+      - file: chapters/07_conversions

@@ -113,12 +113,13 @@ def matrix_to_quaternion_error(axis: ArrayLike = (2.0, 3.0, 6.0), distances: Arr
     :math:`R` its :func:`~rotors.quaternion.to_matrix`. Drawn on log scales: the distance
     :math:`|\hat q - q|` (the smaller of :math:`\hat q \mp q`) for :func:`naive_from_matrix` and
     for :func:`rotors.quaternion.from_matrix`. Distances where the naive formula returns inf
-    or NaN are marked at the top of the plot with crosses.
+    or NaN (where rounding makes :math:`1 + \operatorname{tr} R \le 0`), if any, are marked
+    with crosses at 1.
 
     Examples
     --------
     >>> from rotors import plotting
-    >>> fig = plotting.matrix_to_quaternion_error()
+    >>> fig = plotting.matrix_to_quaternion_error((1.0, 2.0, 2.0))
     >>> [line.get_label() for line in fig.axes[0].get_lines()]
     ['naive: $s = \\sqrt{1 + \\mathrm{tr}\\,R}\\,/\\,2$', 'naive: inf or NaN', 'quaternion.from_matrix']
     """
@@ -136,8 +137,9 @@ def matrix_to_quaternion_error(axis: ArrayLike = (2.0, 3.0, 6.0), distances: Arr
     ax = fig.add_subplot(facecolor=_FACE)
     ax.loglog(delta[finite], np.maximum(naive[finite], floor), "o-", color="C3", ms=3.5, lw=1.4,
               label=r"naive: $s = \sqrt{1 + \mathrm{tr}\,R}\,/\,2$")
-    ax.loglog(delta[~finite], np.full(np.count_nonzero(~finite), 1.0), "x", color="C3", ms=7,
-              label="naive: inf or NaN")
+    if not finite.all():
+        ax.loglog(delta[~finite], np.full(np.count_nonzero(~finite), 1.0), "x", color="C3", ms=7,
+                  label="naive: inf or NaN")
     ax.loglog(delta, np.maximum(robust, floor), "s-", color="C0", ms=3.0, lw=1.4, label="quaternion.from_matrix")
     ax.set_xlabel(r"distance from a half-turn, $\delta = \pi - \theta$ (radians)")
     ax.set_ylabel(r"error $|\hat q - q|$")
