@@ -10,3 +10,4 @@ parts:
     chapters:
       - file: chapters/06_matrix
       - file: chapters/07_conversions
+      - file: chapters/08_interpolation

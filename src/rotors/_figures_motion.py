@@ -154,7 +154,7 @@ def interpolation_plane(q0: ArrayLike, q1: ArrayLike, samples: int = 9) -> Figur
     ax.annotate("$q_0$", (1.0, 0.0), xytext=(8, -12), textcoords="offset points", fontsize=_FONT + 1)
     ax.annotate("$q_1$", (b @ a, b @ e1), xytext=(-6, 8), textcoords="offset points", fontsize=_FONT + 1)
     ax.set_aspect("equal")
-    ax.set_xlim(-1.2, 1.25)
+    ax.set_xlim(min(-0.25, b @ a - 0.25), 1.25)
     ax.set_ylim(-0.25, 1.2)
     ax.set_xlabel(r"component along $q_0$", fontsize=_FONT)
     ax.set_ylabel(r"component along $e_1$", fontsize=_FONT)
