@@ -9,6 +9,12 @@ parts:
       - file: chapters/03_algebra
       - file: chapters/04_sides
       - file: chapters/05_sandwich
+  - caption: "Part II: Quaternions in practice"
+    numbered: true
+    chapters:
+      - file: chapters/06_matrix
+      - file: chapters/07_conversions
+      - file: chapters/08_interpolation
   - caption: "Appendices"
     chapters:
       - file: chapters/api
