@@ -23,6 +23,9 @@ BAD = [
     (lambda: qt.slerp(Q, [[1, 0, 0, 0], [0, 0, 0, 0]], 0.5), "q1 has a zero quaternion"),
     (lambda: qt.angle_between([0, 0, 0, 0], Q), "p has a zero quaternion"),
     (lambda: qt.angle_between(Q, [0, 0, 0, 0]), "q has a zero quaternion"),
+    # zero axis
+    (lambda: qt.from_axis_angle([0.0, 0.0, 0.0], 0.5), "axis has a zero vector"),
+    (lambda: qt.from_axis_angle([[1, 0, 0], [0, 0, 0]], [0.5, 0.5]), "axis has a zero vector"),
     # NaN and inf anywhere
     (lambda: qt.from_rotvec([0, np.nan, 0]), "r contains NaN"),
     (lambda: qt.to_rotvec([1, 0, np.inf, 0]), "q contains NaN"),
