@@ -69,7 +69,7 @@ def test_intrinsic_is_extrinsic_reversed(seq):
 @pytest.mark.parametrize("seq", SEQUENCES)
 def test_from_euler_is_the_product_of_single_axis_rotations(seq):
     a, b, c = 0.3, -1.1, 2.5
-    axes = np.eye(3)["xyz".index(seq[0].lower())], np.eye(3)["xyz".index(seq[1].lower())], np.eye(3)["xyz".index(seq[2].lower())]
+    axes = [np.eye(3)["xyz".index(letter)] for letter in seq.lower()]
     first, second, third = (qt.from_axis_angle(ax, ang) for ax, ang in zip(axes, (a, b, c)))
     product = qt.mul(qt.mul(first, second), third) if seq.isupper() else qt.mul(qt.mul(third, second), first)
     np.testing.assert_allclose(qt.from_euler(seq, [a, b, c]), qt.canonical(product), atol=1e-15)

@@ -3,9 +3,9 @@ r"""Exponential, logarithm and interpolation of quaternions (chapter 8), re-expo
 The unit quaternion of a turn by :math:`\theta` about :math:`\mathbf{k}` is the exponential
 :math:`e^{[0, \mathbf{k}\theta/2]} = [\cos\tfrac{\theta}{2}, \mathbf{k}\sin\tfrac{\theta}{2}]`,
 just as :math:`e^{i\theta}` is the rotor of the plane, and :func:`~rotors.quaternion.log`
-undoes it. Spherical linear interpolation walks from :math:`q_0` to :math:`q_1` along the great circle of the unit sphere in
-four dimensions, :math:`q(t) = q_0\,(q_0^{*}q_1)^{t}`: a turn about one fixed axis at constant
-angular speed.
+undoes it. Spherical linear interpolation walks from :math:`q_0` to :math:`q_1` along the
+great circle of the unit sphere in four dimensions, :math:`q(t) = q_0\,(q_0^{*}q_1)^{t}`: a
+turn about one fixed axis at constant angular speed.
 
 Every angle here is an :math:`\operatorname{atan2}` of two lengths, never an arccos, and every
 quotient :math:`\sin(x)/x` is evaluated as written (it has no cancellation) with its limit 1 at
@@ -262,8 +262,8 @@ def angle_between(p: ArrayLike, q: ArrayLike) -> FloatArray:
 
     Notes
     -----
-    Accuracy: for ``p`` and ``q`` of equal length (unit quaternions in particular) within 4 ulp of the exact angle between the given
-    quaternions for every angle from :math:`10^{-12}` to :math:`\pi`; for other lengths, an
+    Accuracy: for ``p`` and ``q`` of equal length (unit quaternions in particular) within 4
+    ulp of the exact angle between the given quaternions for every angle from :math:`10^{-12}` to :math:`\pi`; for other lengths, an
     absolute error of a few :math:`\varepsilon` (their directions then carry the rounding of
     the scale). Tested against mpmath at 50 digits.
 
