@@ -114,18 +114,22 @@ def test_from_euler_within_3_ulp(seq):
 @pytest.mark.parametrize("seq", SEQUENCES)
 def test_to_euler_reproduces_q_within_8_ulp_and_meets_the_angle_bound(seq):
     proper = seq[0].lower() == seq[2].lower()
-    middles = [1e-6, 0.3, 1.5, 3.0, math.pi - 1e-6] if proper else [-1.5, -1e-9, 0.0, 1e-12, 0.7, 1.5707]
+    if proper:
+        middles = [1e-9, 1e-6, 0.3, 1.5, 3.0, math.pi - 1e-6, math.pi - 1e-9]
+    else:
+        middles = [-math.pi / 2 + 1e-9, -1.5, -1e-9, 0.0, 1e-12, 0.7, 1.5707, 1.5707963, math.pi / 2 - 1e-9]
     angle_err = repro_err = 0.0
     for first, third in [(1e-12, 0.5), (-2.0, 3.0), (1.0, -1e-15), (math.pi / 2, -math.pi / 2)]:
         for middle in middles:
             q = oracles.to_float(oracles.euler_quaternion(seq, (first, middle, third)))
-            got = qt.to_euler(q, seq)
+            with warnings.catch_warnings():  # 1e-9 from the lock: inside the warning band
+                warnings.simplefilter("ignore", GimbalLockWarning)
+                got = qt.to_euler(q, seq)
             repro = oracles.distance_up_to_sign(qt.from_euler(seq, got), oracles.mp(q))
             repro_err = max(repro_err, oracles.ulps(repro))
             exact = oracles.euler_angles(seq, q, got)  # the exact angles of the float q
             err = max(abs(mpmath.mpf(float(g)) - r) for g, r in zip(got, exact))
-            condition = 1.0 if proper else 1.0 + 1.0 / abs(math.cos(middle))
-            angle_err = max(angle_err, oracles.ulps(err, math.pi * condition))
+            angle_err = max(angle_err, oracles.ulps(err, math.pi))
     assert repro_err <= 8
     assert angle_err <= 2
 

@@ -231,12 +231,12 @@ def to_euler(q: ArrayLike, seq: str) -> FloatArray:
     Notes
     -----
     Accuracy: the angles reproduce ``q`` within 8 ulp (normwise) at every rotation, gimbal
-    lock included. Against the exact angles of the given ``q``: within 2 ulp of :math:`\pi`
-    (an absolute bound, :math:`2^{-51}\pi` rad) for proper sequences, and within 2 ulp of
-    :math:`\pi` times :math:`1 + 1/|\cos\beta|` for Tait-Bryan ones, whose four sums
-    :math:`s - q_j, \dots` round by an ulp of :math:`|q|`; near the lock that factor is the
-    conditioning of the first and third angles themselves. Both tested against mpmath at 50
-    digits (exact angles by Newton's method on the definition).
+    lock included; and every angle is within 2 ulp of :math:`\pi` (an absolute bound,
+    :math:`2^{-51}\pi` rad) of the exact angles of the given ``q``, for all twelve sequences,
+    down to :math:`10^{-9}` rad from the lock: the four sums :math:`s - q_j, \dots` of a
+    Tait-Bryan sequence are exact where they are small (Sterbenz's lemma), so nothing
+    amplifies rounding there. Both tested against mpmath at 50 digits (exact angles by
+    Newton's method on the definition).
 
     Examples
     --------
