@@ -78,8 +78,13 @@ def from_rotvec(r: ArrayLike) -> FloatArray:
     big = theta > 1e-150
     factor = np.sin(half, where=big, out=np.full_like(theta, 0.5))
     np.divide(factor, theta, out=factor, where=big)
-    q = np.concatenate([np.cos(half)[..., None], vec * factor[..., None]], axis=-1)
-    return _checks.canonical_rows(q)
+    scalar = np.cos(half)  # never exactly 0 for a float angle: no ties for the canonical sign
+    np.negative(factor, out=factor, where=scalar < 0.0)  # the canonical sign, s > 0
+    q = np.empty(vec.shape[:-1] + (4,))
+    q[..., 0] = np.abs(scalar)
+    np.multiply(vec, factor[..., None], out=q[..., 1:])
+    q[..., 1:] += 0.0  # -0.0 (a zero component with a flipped sign) becomes +0.0
+    return q
 
 
 def to_rotvec(q: ArrayLike) -> FloatArray:
