@@ -65,6 +65,29 @@ def vector(v: ArrayLike, name: str = "v", *, check_finite: bool = True) -> Float
     return trailing(v, 3, name, check_finite=check_finite)
 
 
+def _largest(arr: FloatArray) -> FloatArray:
+    """Return the largest absolute component of each row (last axis) of ``arr``.
+
+    Taken column by column: numpy's reduction along a short last axis is several times slower
+    than three or four element-wise maxima (66 ms against 11 ms for 10^6 quaternions).
+    """
+    columns = np.moveaxis(arr, -1, 0)
+    largest = np.abs(columns[0])
+    for column in columns[1:]:
+        largest = np.maximum(largest, np.abs(column))
+    return largest
+
+
+def _scaled(arr: FloatArray, largest: FloatArray) -> tuple[FloatArray, IntArray]:
+    """Return :func:`row_scaled` of ``arr``, given the largest absolute component of each row."""
+    _, exponent = np.frexp(largest)
+    if exponent.size and -1000 < exponent.min() and exponent.max() < 1000:
+        # 2**-exponent is then a normal float, and multiplying by it rounds exactly as
+        # np.ldexp does, at a third of the cost.
+        return arr * np.ldexp(1.0, -exponent)[..., None], exponent
+    return np.ldexp(arr, -exponent[..., None]), exponent
+
+
 def row_scaled(arr: FloatArray) -> tuple[FloatArray, IntArray]:
     """Split each row (last axis) as ``mantissa * 2**exponent`` with max |mantissa| in [0.5, 1).
 
@@ -72,8 +95,7 @@ def row_scaled(arr: FloatArray) -> tuple[FloatArray, IntArray]:
     component is so much smaller than the largest that it falls into the subnormal range; a zero
     row stays zero with exponent 0.
     """
-    _, exponent = np.frexp(np.max(np.abs(arr), axis=-1, initial=0.0))
-    return np.ldexp(arr, -exponent[..., None]), exponent
+    return _scaled(arr, _largest(arr))
 
 
 def row_norm(arr: FloatArray) -> FloatArray:
@@ -92,10 +114,10 @@ def finite_result(out: FloatArray, what: str) -> FloatArray:
 
 def nonzero_rows(arr: FloatArray, name: str, what: str) -> tuple[FloatArray, IntArray]:
     """Return :func:`row_scaled` of ``arr``, raising ValueError if a row is zero."""
-    mantissa, exponent = row_scaled(arr)
-    if np.any(np.all(mantissa == 0.0, axis=-1)):
+    largest = _largest(arr)
+    if not np.all(largest):
         raise ValueError(f"{name} has a zero {what}")
-    return mantissa, exponent
+    return _scaled(arr, largest)
 
 
 def nonzero_quaternion(q: ArrayLike, name: str = "q") -> tuple[FloatArray, IntArray]:
