@@ -329,9 +329,7 @@ def canonical(q: ArrayLike) -> FloatArray:
     >>> qt.canonical([0.0, 0.0, -1.0, 0.0])
     array([0., 0., 1., 0.])
     """
-    arr = _checks.quaternion(q)
-    first = np.take_along_axis(arr, np.argmax(arr != 0.0, axis=-1)[..., None], axis=-1)
-    return np.where(first < 0.0, -arr, arr) + 0.0  # + 0.0: no negative zeros from the flip
+    return _checks.canonical_rows(_checks.quaternion(q))  # s decides; x, y, z only where s = 0
 
 
 def from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
@@ -366,7 +364,7 @@ def from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
     half = _checks.finite(angle, "angle")[..., None] / 2.0
     shape = _checks.batch_shape(k.shape[:-1], half.shape[:-1], names="axis and angle")
     scalar = np.broadcast_to(np.cos(half), shape + (1,))
-    return canonical(np.concatenate([scalar, k * np.sin(half)], axis=-1))
+    return _checks.canonical_rows(np.concatenate([scalar, k * np.sin(half)], axis=-1))
 
 
 def to_axis_angle(q: ArrayLike) -> tuple[FloatArray, FloatArray]:
@@ -397,7 +395,7 @@ def to_axis_angle(q: ArrayLike) -> tuple[FloatArray, FloatArray]:
     (array([0. , 0.6, 0.8]), 2.0)
     """
     mantissa, _ = _checks.nonzero_quaternion(q)
-    arr = canonical(mantissa)
+    arr = _checks.canonical_rows(mantissa)
     u = arr[..., 1:]
     length = _checks.row_norm(u)  # no underflow for angles far below 1e-154
     angle = 2.0 * np.arctan2(length, arr[..., 0])
