@@ -33,9 +33,11 @@ def broadcast_rows(arrays: tuple[FloatArray, ...], names: str) -> tuple[tuple[in
     Returns the common leading shape and, for each array of shape (..., w), an (n, w) array
     (a view of the input when it already has the full shape and is contiguous, else a copy).
     """
-    shape = _checks.batch_shape(*(a.shape[:-1] for a in arrays), names=names)
+    shapes = [a.shape[:-1] for a in arrays]
+    same = all(other == shapes[0] for other in shapes[1:])  # the common case: no broadcasting
+    shape = shapes[0] if same else _checks.batch_shape(*shapes, names=names)
     rows = [
-        np.ascontiguousarray(np.broadcast_to(a, shape + a.shape[-1:])).reshape(-1, a.shape[-1])
+        np.ascontiguousarray(a if same else np.broadcast_to(a, shape + a.shape[-1:])).reshape(-1, a.shape[-1])
         for a in arrays
     ]
     return shape, rows
