@@ -118,10 +118,18 @@ def cases(n: int, rng: np.random.Generator) -> Iterator[Case]:
     else:
         yield Case("rotate, paired", "rotate", lambda: qt.rotate(q, v),
                    lambda: Rotation.from_quat(q, scalar_first=True).apply(v), "scipy", (q, v), 0.5)
+        columns = [*q.T, *v.T]
+        yield Case("  its formula alone", "rotate", lambda: qt._rotated(*columns),
+                   lambda: Rotation.from_quat(q, scalar_first=True).apply(v),
+                   "scipy; 44 numpy operations, no checks", (q, v))
         q1 = q[0]
         yield Case("rotate, one q, n v", "rotate", lambda: qt.rotate(q1, v),
                    lambda: Rotation.from_quat(q1, scalar_first=True).apply(v), "scipy", (q1, v),
                    1.0 if big else None)
+        matrix = qt.to_matrix(q1)
+        yield Case("  its product alone", "rotate", lambda: matrix @ v.T,
+                   lambda: Rotation.from_quat(q1, scalar_first=True).apply(v),
+                   "scipy; BLAS R @ v.T, no checks", (v,))
     pq, qq = npq.as_quat_array(p), npq.as_quat_array(q)
     yield Case("mul", "mul", lambda: qt.mul(p, q),
                lambda: npq.as_float_array(npq.as_quat_array(p) * npq.as_quat_array(q)),
@@ -193,11 +201,14 @@ def main() -> None:
     header = (f"{'case':22} {'n':>9} {'rotors':>10} {'reference':>10} {'ratio':>6} {'target':>6}"
               f" {'floor':>10} {'/floor':>6}  reference")
     met, missed, skipped = 0, [], set()
+    shown = True
     for n in args.sizes:
         print()
         print(header)
         for case in cases(n, rng):
-            if not case.name.startswith(tuple(args.only)):
+            if not case.name.startswith(" "):  # an indented case goes with the one above it
+                shown = case.name.startswith(tuple(args.only))
+            if not shown:
                 continue
             if not hasattr(qt, case.function):
                 if case.function not in skipped:
