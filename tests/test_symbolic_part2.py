@@ -266,6 +266,33 @@ def test_constraints_are_used_by_the_algebra():
     assert not is_identity(x**2, 1, constraints=[sp.Eq(x**3, 1)])
 
 
+def test_constraints_whose_leading_terms_overlap_get_a_groebner_basis():
+    """x - y = x (y^2 - 1) - y (x y - 1) is in the ideal, but dividing by the two relations as
+    they stand leaves x - y: only a Gröbner basis (which contains x - y) proves it."""
+    from rotors import _relations
+
+    relations = _relations.Relations()
+    relations.constraint(x * y - 1)
+    relations.constraint(y**2 - 1)
+    assert set(relations.basis()) != {x * y - 1, y**2 - 1}
+    assert is_identity(x, y, constraints=[x * y - 1, y**2 - 1])
+    assert not is_identity(x, -y, constraints=[x * y - 1, y**2 - 1])
+
+
+def test_a_root_with_a_denominator_gets_a_groebner_basis(monkeypatch):
+    """sqrt(sin t/(1 + cos t)) gives r^2 (1 + C) = S, whose leading term r^2 C shares C with C^2."""
+    from rotors import _relations
+
+    calls = []
+    original = _relations.sp.groebner
+    monkeypatch.setattr(_relations.sp, "groebner", lambda *a, **kw: calls.append(a) or original(*a, **kw))
+    _relations._groebner.cache_clear()
+    root = sp.sqrt(sp.sin(t) / (1 + sp.cos(t)))
+    assert is_identity(root * (1 + x), root + x * root)
+    assert calls  # a true Gröbner basis, not the coprime shortcut
+    assert not is_identity(root * (1 + x), root + x * root + TINY * root)
+
+
 def test_a_nonscalar_assumption_is_refused():
     with pytest.raises(ValueError, match="each entry of nonnegative must be a scalar"):
         is_identity(x, x, nonnegative=[sp.Matrix([x, y])])
