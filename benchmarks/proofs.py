@@ -90,7 +90,7 @@ def checker_cases() -> None:
     print("checker cases (tests/test_symbolic_part2.py), slowest per kind and group:")
     for (what, group), (seconds, name) in sorted(slowest.items()):
         flag = "ok" if seconds <= BUDGET else "OVER BUDGET"
-        print(f"  {what:13} {group:13} {seconds * 1e3:8.1f} ms  {name}  [{flag}]")
+        print(f"  {what:16} {group:13} {seconds * 1e3:8.1f} ms  {name}  [{flag}]")
 
 
 if __name__ == "__main__":
