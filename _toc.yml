@@ -11,3 +11,4 @@ parts:
       - file: chapters/06_matrix
       - file: chapters/07_conversions
       - file: chapters/08_interpolation
+      - file: chapters/09_kinematics
