@@ -31,7 +31,8 @@ def vec(q):
 def test_local_and_global_error_differ_by_a_conjugation():
     body, world = REF.conjugate() * EST, EST * REF.conjugate()
     assert symbolic.is_identity(REF * body * REF.conjugate(), world, unit=[REF])
-    assert symbolic.is_identity(body.a, world.a)
+    assert body.a == world.a
+    assert symbolic.is_identity(vec(body).dot(vec(body)), vec(world).dot(vec(world)), unit=[REF])
     # the vector part of the world error is the body error's rotated by R(q_ref)
     R = sp.Matrix(3, 3, lambda i, j: vec(REF * Quaternion(0, *sp.eye(3)[:, j]) * REF.conjugate())[i])
     assert symbolic.is_identity(R * vec(body), vec(world), unit=[REF])
@@ -250,6 +251,6 @@ def test_gyro_figure_draws_norms_and_errors():
     np.testing.assert_allclose(top.get_lines()[0].get_ydata(), 0.01, rtol=1e-12)
     np.testing.assert_allclose(top.get_lines()[1].get_ydata(), 0.0, atol=1e-15)
     np.testing.assert_allclose(bottom.get_lines()[1].get_ydata()[1:], np.degrees(0.1 * t[1:]), rtol=1e-9)
-    assert bottom.get_lines()[0].get_ydata().max() == 1e-12  # zero error drawn at the floor
+    assert np.isnan(bottom.get_lines()[1].get_ydata()[0])  # zero error at t = 0: no point on a log axis
     assert bottom.get_yscale() == "log"
     assert [line.get_label() for line in top.get_lines()] == ["a", "b"]

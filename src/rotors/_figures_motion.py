@@ -313,7 +313,8 @@ def gyro_integration(t: ArrayLike, truth: ArrayLike, estimates: Mapping[str, Arr
 
     Top panel: :math:`|q_k| - 1` of each estimate over time ``t`` (seconds). Bottom panel: the
     attitude error :func:`~rotors.quaternion.angle_between` ``truth`` and each estimate, in
-    degrees, on a log scale (errors below :math:`10^{-12}` degrees are drawn at that floor).
+    degrees, on a log scale (where an error is exactly zero, as at the common start, the line
+    has a gap).
 
     Examples
     --------
@@ -336,7 +337,8 @@ def gyro_integration(t: ArrayLike, truth: ArrayLike, estimates: Mapping[str, Arr
         color = f"C{n}"
         top.plot(time, quaternion.norm(est) - 1.0, styles[n % 4], lw=widths[n % 4], color=color, label=name)
         error = np.degrees(quaternion.angle_between(truth, est))
-        bottom.semilogy(time, np.maximum(error, 1e-12), styles[n % 4], lw=widths[n % 4], color=color, label=name)
+        shown = np.where(error > 0.0, error, np.nan)  # an exact zero (the start) has no place on a log axis
+        bottom.semilogy(time, shown, styles[n % 4], lw=widths[n % 4], color=color, label=name)
     top.set_ylabel("$|q| - 1$", fontsize=_FONT)
     top.set_title("norm drift", fontsize=_FONT + 1)
     bottom.set_ylabel("attitude error (°)", fontsize=_FONT)
