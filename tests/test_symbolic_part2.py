@@ -20,7 +20,7 @@ from rotors.symbolic import _algebraically_zero, _numerically_equal, is_identity
 t, W, w, x, y = sp.symbols("t Omega omega x y", real=True)
 s, a, b, c = sp.symbols("s a b c", real=True)
 p0, p1, p2, p3 = sp.symbols("p0:4", real=True)
-k = vector("k")
+k, v = vector("k"), vector("v")
 q0 = Quaternion(s, a, b, c)
 p = Quaternion(p0, p1, p2, p3)
 TINY = sp.Rational(1, 10**45)  # below the numerical tolerance of 10**-40
@@ -66,6 +66,15 @@ def explicit_matrix(q):
     ])
 
 
+def _euler_quaternion():
+    """Turns by W about z, then w about the new y, then t about the newest x."""
+    def turn(axis, angle):
+        return Q(sp.cos(angle / 2), sp.sin(angle / 2) * sp.Matrix(axis))
+    return turn([0, 0, 1], W) * turn([0, 1, 0], w) * turn([1, 0, 0], t)
+
+
+CROSS = sp.Matrix([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+RODRIGUES = sp.eye(3) + sp.sin(t) * CROSS + (1 - sp.cos(t)) * CROSS * CROSS
 R = q0.to_rotation_matrix()  # sympy's, divided by |q|^2
 E = explicit_matrix(q0)
 
@@ -116,6 +125,13 @@ TRUE = [
     ("R(pq) = R(p) R(q)", (p * q0).to_rotation_matrix(), p.to_rotation_matrix() * q0.to_rotation_matrix(), {"unit": [p, q0]}),
     ("R(pq) = R(p) R(q), explicit", explicit_matrix(p * q0), explicit_matrix(p) * explicit_matrix(q0), {"unit": [p, q0]}),
     ("R(-q) = R(q)", explicit_matrix(-q0), E, {}),
+    ("Euler angles z-y-x: the quaternion product's matrix", _euler_quaternion().to_rotation_matrix(),
+     sp.rot_axis3(W).T * sp.rot_axis2(w).T * sp.rot_axis1(t).T, {}),
+    ("Rodrigues' matrix is the quaternion's", Q(sp.cos(t / 2), sp.sin(t / 2) * k).to_rotation_matrix(), RODRIGUES, {"unit": [k]}),
+    ("the sandwich is the matrix", (q0 * Q(0, v) * q0.conjugate()).to_Matrix()[1:, :], E * v, {"unit": [q0]}),
+    ("the scalar part from the trace, s >= 0", sp.sqrt(1 + R.trace()) / 2, s, {"unit": [q0], "nonnegative": [s]}),
+    ("|2 sin t cos t| = 2 sin t cos t for both >= 0", sp.Abs(sp.sin(2 * t)), 2 * sp.sin(t) * sp.cos(t),
+     {"nonnegative": [sp.sin(t), sp.cos(t)]}),
 ]
 
 
@@ -145,6 +161,12 @@ FALSE = [
     ("derivative with the wrong sign", sp.Derivative(spin, t), -spin * rate / 2, {"unit": [k], "differentiate": True}),
     ("R^T R = I without the unit constraint", E.T * E, sp.eye(3), {}),
     ("det R = 1 without the unit constraint", E.det(), 1, {}),
+    ("the sandwich is the transposed matrix", (q0 * Q(0, v) * q0.conjugate()).to_Matrix()[1:, :], E.T * v, {"unit": [q0]}),
+    ("the scalar part from the trace needs s >= 0", sp.sqrt(1 + R.trace()) / 2, s, {"unit": [q0]}),
+    ("the scalar part from the trace is not -s", sp.sqrt(1 + R.trace()) / 2, -s, {"unit": [q0], "nonnegative": [s]}),
+    ("Euler angles in the wrong order", _euler_quaternion().to_rotation_matrix(),
+     sp.rot_axis1(t).T * sp.rot_axis2(w).T * sp.rot_axis3(W).T, {}),
+    ("Rodrigues' matrix needs the unit axis", Q(sp.cos(t / 2), sp.sin(t / 2) * k).to_rotation_matrix(), RODRIGUES, {}),
     ("R(pq) = R(q) R(p)", explicit_matrix(p * q0), explicit_matrix(q0) * explicit_matrix(p), {"unit": [p, q0]}),
     *[
         (f"R^T R = I with entry ({i}, {j}) of R wrong", _wrong_entry(E, i, j).T * _wrong_entry(E, i, j), sp.eye(3),
@@ -244,6 +266,33 @@ def test_constraints_are_used_by_the_algebra():
     assert not is_identity(x**2, 1, constraints=[sp.Eq(x**3, 1)])
 
 
+def test_constraints_whose_leading_terms_overlap_get_a_groebner_basis():
+    """x - y = x (y^2 - 1) - y (x y - 1) is in the ideal, but dividing by the two relations as
+    they stand leaves x - y: only a Gröbner basis (which contains x - y) proves it."""
+    from rotors import _relations
+
+    relations = _relations.Relations()
+    relations.constraint(x * y - 1)
+    relations.constraint(y**2 - 1)
+    assert set(relations.basis()) != {x * y - 1, y**2 - 1}
+    assert is_identity(x, y, constraints=[x * y - 1, y**2 - 1])
+    assert not is_identity(x, -y, constraints=[x * y - 1, y**2 - 1])
+
+
+def test_a_root_with_a_denominator_gets_a_groebner_basis(monkeypatch):
+    """sqrt(sin t/(1 + cos t)) gives r^2 (1 + C) = S, whose leading term r^2 C shares C with C^2."""
+    from rotors import _relations
+
+    calls = []
+    original = _relations.sp.groebner
+    monkeypatch.setattr(_relations.sp, "groebner", lambda *a, **kw: calls.append(a) or original(*a, **kw))
+    _relations._groebner.cache_clear()
+    root = sp.sqrt(sp.sin(t) / (1 + sp.cos(t)))
+    assert is_identity(root * (1 + x), root + x * root)
+    assert calls  # a true Gröbner basis, not the coprime shortcut
+    assert not is_identity(root * (1 + x), root + x * root + TINY * root)
+
+
 def test_a_nonscalar_assumption_is_refused():
     with pytest.raises(ValueError, match="each entry of nonnegative must be a scalar"):
         is_identity(x, x, nonnegative=[sp.Matrix([x, y])])
@@ -254,6 +303,20 @@ def test_derivatives_are_refused_unless_asked_to_evaluate_them():
     with pytest.raises(ValueError, match="Derivative"):
         is_identity(lhs, rhs)
     assert is_identity(lhs, rhs, differentiate=True)
+
+
+def test_a_derivative_along_a_constrained_symbol_is_refused():
+    """k.k = 1 on the sphere, but d/dk_x (k.k) = 2 k_x: the constraint does not fix derivatives."""
+    with pytest.raises(ValueError, match="derivative with respect to k_x"):
+        is_identity(sp.Derivative(k.dot(k), k[0]), 0, unit=[k], differentiate=True)
+    with pytest.raises(ValueError, match="derivative with respect to x"):
+        is_identity(sp.Derivative(x**2, x), 2, constraints=[x - 1], differentiate=True)
+    assert is_identity(sp.Derivative(k.dot(k), k[0]), 2 * k[0], differentiate=True)  # k free: fine
+
+
+def test_higher_derivatives():
+    assert is_identity(sp.Derivative(sp.sin(w * t), (t, 2)), -(w**2) * sp.sin(w * t), differentiate=True)
+    assert not is_identity(sp.Derivative(sp.sin(w * t), (t, 2)), w**2 * sp.sin(w * t), differentiate=True)
 
 
 def test_a_quaternion_is_differentiated_entry_by_entry():
