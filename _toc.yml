@@ -12,3 +12,4 @@ parts:
       - file: chapters/07_conversions
       - file: chapters/08_interpolation
       - file: chapters/09_kinematics
+      - file: chapters/10_choosing

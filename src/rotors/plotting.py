@@ -213,3 +213,12 @@ from ._figures_motion import (body_rates, euler_lerp, gyro_integration, interpol
 
 __all__ += ["lerp", "nlerp", "euler_lerp", "piecewise_slerp", "body_rates", "interpolation_plane",
             "interpolation_speed", "short_path", "squad_rates", "small_angle_error", "gyro_integration"]
+from ._figures_choosing import (best_times, compose_chain, drift_experiment, drift_figure,  # noqa: E402
+                                gram_schmidt, jacobian_singular_values, largest_steps,
+                                nearest_rotation, operation_count,
+                                orthogonality_error, readback, readback_figure, reference_chain,
+                                repair_errors)
+
+__all__ += ["operation_count", "best_times", "orthogonality_error", "gram_schmidt", "nearest_rotation",
+            "compose_chain", "reference_chain", "drift_experiment", "repair_errors", "readback",
+            "largest_steps", "readback_figure", "drift_figure", "jacobian_singular_values"]
