@@ -34,6 +34,7 @@ _KINDS = ("quaternion", "matrix")
 
 
 def _axes(fig: Figure, *args, **kwargs) -> Axes:
+    """Add axes with the light face, a faint grid and tick labels sized for a phone."""
     ax = fig.add_subplot(*args, facecolor=_FACE, **kwargs)
     ax.tick_params(labelsize=_FONT - 1)
     ax.grid(True, color="0.9")
@@ -512,7 +513,8 @@ def readback_figure(axis: ArrayLike = (0.0, 1.0, 0.0), samples: int = 361) -> Fi
     values = readback(angles, axis)
     degrees = np.degrees(angles)
     jump = 10.0 * np.abs(np.diff(values["matrix"], axis=0)).max()
-    fig = Figure(figsize=(6.4, 6.2), layout="constrained", facecolor=_FACE)
+    fig = Figure(figsize=(6.4, 6.2), facecolor=_FACE)  # fixed margins: a layout engine is slow
+    fig.subplots_adjust(left=0.12, right=0.83, top=0.98, bottom=0.08, hspace=0.12)
     panels = [("Euler angles", "ZYX angles (°)", np.degrees(values["Euler angles"]),
                ["yaw", "pitch", "roll"], np.degrees(jump)),
               ("rotation vector", "rotation vector (rad)", values["rotation vector"],
@@ -531,6 +533,8 @@ def readback_figure(axis: ArrayLike = (0.0, 1.0, 0.0), samples: int = 361) -> Fi
                 style = {"lw": 1.0, "color": "0.45"}
             ax.plot(x, y, label=None if labels is None else labels[j], gid=name, **style)
         ax.set_ylabel(ylabel, fontsize=_FONT - 1)
+        if name == "Euler angles":
+            ax.set_yticks([-180, -90, 0, 90, 180])
         ax.set_xticks([0, 90, 180, 270, 360])
         ax.set_xlim(0, 360)
         if labels is not None:
@@ -542,16 +546,29 @@ def readback_figure(axis: ArrayLike = (0.0, 1.0, 0.0), samples: int = 361) -> Fi
     return fig
 
 
+def _decades(ax: Axes, ylim: tuple[float, float], step: int = 1) -> None:
+    """Log axes with major ticks every ``step`` decades and no minor ticks (fast to draw)."""
+    from matplotlib.ticker import LogLocator, NullLocator
+
+    ax.set_ylim(*ylim)
+    low, high = np.log10(ylim)
+    ax.set_yticks(10.0 ** np.arange(np.ceil(low), high + 0.5, step))
+    ax.yaxis.set_minor_locator(NullLocator())
+    ax.xaxis.set_major_locator(LogLocator(numticks=8))
+    ax.xaxis.set_minor_locator(NullLocator())
+
+
 def drift_figure(chain: Mapping[str, np.ndarray], repair: Mapping[str, np.ndarray]) -> Figure:
     """Draw the results of :func:`drift_experiment` (two panels) and :func:`repair_errors` (one)."""
-    fig = Figure(figsize=(6.4, 7.4), layout="constrained", facecolor=_FACE)
+    fig = Figure(figsize=(6.4, 7.4), facecolor=_FACE)  # fixed margins: a layout engine is slow
+    fig.subplots_adjust(left=0.13, right=0.97, top=0.96, bottom=0.07, hspace=0.55)
     step = chain["step"]
     ax = _axes(fig, 3, 1, 1)
     ax.loglog(step, chain["orthogonality"], color="C3", lw=1.5,
               label=r"matrix, $\|R^{\mathsf{T}}R - I\|$", gid="orthogonality")
     ax.loglog(step, np.maximum(chain["norm"], 1e-17), color="C0", lw=1.5,
               label=r"quaternion, $||q| - 1|$", gid="norm")
-    ax.set_ylim(1e-17, 1e-12)
+    _decades(ax, (1e-17, 1e-12))
     ax.set_ylabel("constraint error", fontsize=_FONT)
     ax.set_title("Composing small random rotations, one product at a time", fontsize=_FONT + 1)
     ax.legend(loc="upper left", fontsize=_FONT - 1, framealpha=0.9)
@@ -560,7 +577,7 @@ def drift_figure(chain: Mapping[str, np.ndarray], repair: Mapping[str, np.ndarra
                                ("quaternion, normalised", "C0", "-")):
         ax.loglog(step, np.maximum(chain[name], 1e-17), color=color, ls=style, lw=1.5, label=name,
                   gid=name)
-    ax.set_ylim(1e-17, 1e-12)
+    _decades(ax, (1e-17, 1e-12))
     ax.set_xlabel("number of products", fontsize=_FONT)
     ax.set_ylabel("angle error (rad)", fontsize=_FONT)
     ax.legend(loc="upper left", fontsize=_FONT - 1, framealpha=0.9)
@@ -571,7 +588,7 @@ def drift_figure(chain: Mapping[str, np.ndarray], repair: Mapping[str, np.ndarra
               lw=1.5, label="SVD", gid="SVD")
     ax.loglog(repair["norm error"], np.maximum(repair["normalise"], 1e-17), "^-", color="C0",
               lw=1.5, label="normalise (quaternion)", gid="normalise")
-    ax.set_ylim(1e-17, 1.0)
+    _decades(ax, (1e-17, 1.0), step=3)
     ax.set_xlabel(r"constraint error before the repair", fontsize=_FONT)
     ax.set_ylabel("angle added (rad)", fontsize=_FONT)
     ax.set_title("What a repair does to a stretched rotation", fontsize=_FONT + 1)
