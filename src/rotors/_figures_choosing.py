@@ -12,15 +12,18 @@ from __future__ import annotations
 import timeit
 import warnings
 from collections.abc import Callable, Iterable, Mapping
+from typing import TYPE_CHECKING
 
 import numpy as np
-import sympy as sp
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from numpy.typing import ArrayLike
 
 from . import quaternion
 from ._euler import GimbalLockWarning
+
+if TYPE_CHECKING:
+    import sympy as sp
 
 __all__ = [
     "operation_count", "best_times", "orthogonality_error", "gram_schmidt", "nearest_rotation",
@@ -46,6 +49,8 @@ def _axes(fig: Figure, *args, **kwargs) -> Axes:
 
 
 def _count(expr: sp.Expr, tally: dict[str, int]) -> None:
+    import sympy as sp  # imported here, so that importing rotors.plotting does not load sympy
+
     if isinstance(expr, (sp.Symbol, sp.Number)):
         return
     if isinstance(expr, sp.Add):
@@ -114,6 +119,8 @@ def operation_count(exprs: Iterable[sp.Expr]) -> dict[str, int]:
     >>> plotting.operation_count([a * b - c * d, 2 * a + b / c])
     {'mul': 3, 'add': 2, 'div': 1, 'func': 0}
     """
+    import sympy as sp
+
     tally = {"mul": 0, "add": 0, "div": 0, "func": 0}
     for expr in exprs:
         _count(sp.sympify(expr), tally)
