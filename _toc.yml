@@ -15,6 +15,8 @@ parts:
       - file: chapters/06_matrix
       - file: chapters/07_conversions
       - file: chapters/08_interpolation
+      - file: chapters/09_kinematics
+      - file: chapters/10_choosing
   - caption: "Appendices"
     chapters:
       - file: chapters/api
