@@ -34,7 +34,7 @@ def broadcast_rows(arrays: tuple[FloatArray, ...], names: str) -> tuple[tuple[in
     """
     shape = _checks.batch_shape(*(a.shape[:-1] for a in arrays), names=names)
     rows = [
-        np.ascontiguousarray(np.broadcast_to(a, shape + a.shape[-1:])).reshape(-1, a.shape[-1])
+        np.ascontiguousarray(np.broadcast_to(a, shape + a.shape[-1:])).reshape(-1, a.shape[-1])  # pragma: no mutate -- numpy reads any negative size as "the rest"
         for a in arrays
     ]
     return shape, rows
@@ -53,12 +53,13 @@ def apply(formula: Formula, width: int, rows: list[FloatArray], dtype: type = np
     # Python's complex product rounds differently from numpy's (which may fuse multiply-adds),
     # so only real formulas take the scalar path: any batch size then gives the same bits.
     if n == 1 and np.dtype(dtype).kind == "f":
-        scalars = [x for r in rows for x in r[0].view(dtype).tolist()]
+        # (only float64 rows come here, so the views as dtype and as float64 change nothing)
+        scalars = [x for r in rows for x in r[0].view(dtype).tolist()]  # pragma: no mutate -- see above
         try:
             result = formula(*scalars)
         except (ZeroDivisionError, OverflowError):
             result = [np.nan] * width
-        return np.array(result, dtype=dtype).view(np.float64).reshape(1, width)
+        return np.array(result, dtype=dtype).view(np.float64).reshape(1, width)  # pragma: no mutate -- see above
     out = np.empty((n, width))
     columns_out = out.view(dtype)
     with np.errstate(all="ignore"):

@@ -57,7 +57,7 @@ def decompose(v: ArrayLike, axis: ArrayLike) -> tuple[NDArray[np.float64], NDArr
     vec = _checks.vector(v, "v")
     k = _checks.unit_axis(axis)
     _checks.batch_shape(vec.shape[:-1], k.shape[:-1], names="v and axis")
-    parallel = k * np.einsum("...i,...i->...", k, vec)[..., None]
+    parallel = k * np.einsum("...i,...i->...", k, vec)[..., None]  # pragma: no mutate -- einsum takes any letter
     return parallel, vec - parallel
 
 
@@ -97,7 +97,7 @@ def rotate(v: ArrayLike, axis: ArrayLike, angle: ArrayLike) -> NDArray[np.float6
     _checks.batch_shape(vec.shape[:-1], k.shape[:-1], theta.shape, names="v, axis and angle")
     c = np.cos(theta)[..., None]
     s = np.sin(theta)[..., None]
-    k_dot_v = np.einsum("...i,...i->...", k, vec)[..., None]
+    k_dot_v = np.einsum("...i,...i->...", k, vec)[..., None]  # pragma: no mutate -- einsum takes any letter
     # 1 - cos(theta) = 2 sin^2(theta/2) keeps full relative precision for tiny angles
     one_minus_c = 2.0 * np.sin(theta / 2.0)[..., None] ** 2
     return vec * c + np.cross(k, vec) * s + k * (k_dot_v * one_minus_c)
