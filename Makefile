@@ -40,6 +40,7 @@ bench: $(STAMP)
 # mutmut keeps its results in mutants/ and re-tests only what changed since the last run;
 # `rm -rf mutants` for a run from scratch (about 10 minutes on 2 cores).
 mutants: $(STAMP)
+	$(BIN)/python tests/mutation_score.py --retest
 	HYPOTHESIS_PROFILE=mutants $(BIN)/mutmut run --max-children $(MUTANT_JOBS) > mutants.log 2>&1 \
 		|| { tail -30 mutants.log; exit 1; }
 	$(BIN)/python tests/mutation_score.py --min $(MUTANT_MIN)

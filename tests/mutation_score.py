@@ -6,6 +6,11 @@ and classifies each mutant with mutmut's own table of exit codes. A timeout coun
 (survived, no tests, suspicious, not checked) counts against the score.
 
 Usage: python tests/mutation_score.py [--min PERCENT]   (exit status 1 below PERCENT)
+       python tests/mutation_score.py --retest    (before a run: survivors are tested again)
+
+mutmut keeps every verdict between runs and tests only new or changed mutants, so a survivor
+that a new test now kills would stay "survived"; `make mutants` therefore marks the survivors
+of the last run as not checked before it runs mutmut again.
 """
 
 from __future__ import annotations
@@ -31,11 +36,29 @@ def scores(mutants: Path) -> dict[str, Counter]:
     return result
 
 
+def retest(mutants: Path) -> int:
+    """Mark every mutant that was not killed as not checked, so that mutmut tests it again."""
+    count = 0
+    for meta in sorted((mutants / "src").rglob("*.py.meta")):
+        data = json.loads(meta.read_text())
+        codes = data["exit_code_by_key"]
+        for key, code in codes.items():
+            if code is not None and status_by_exit_code[code] not in ("killed", "timeout"):
+                codes[key] = None
+                count += 1
+        meta.write_text(json.dumps(data, indent=4))
+    return count
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--min", type=float, default=0.0, help="fail below this percentage killed")
     parser.add_argument("--mutants", type=Path, default=ROOT / "mutants")
+    parser.add_argument("--retest", action="store_true", help="mark the survivors of the last run as not checked")
     args = parser.parse_args()
+    if args.retest:
+        print(f"{retest(args.mutants)} mutants not killed last time will be tested again")
+        return 0
     table = scores(args.mutants)
     if not table:
         print("no mutmut results found: run `make mutants` first", file=sys.stderr)
