@@ -239,3 +239,36 @@ def test_other_functions_are_independent_unknowns():
     that needs their own rules is not proved (False means "not provable this way")."""
     assert is_identity(a * sp.log(6), a * (sp.log(2) + sp.log(3))) is False
     assert is_identity(sp.log(a**2 + 1) * 2, 2 * sp.log(a**2 + 1)) is True
+
+
+REWRITTEN = [
+    ("cot", sp.cot(a) * sp.sin(a), sp.cos(a), sp.tan(a) * sp.sin(a)),
+    ("sec", sp.sec(a) * sp.cos(a), sp.Integer(1), sp.cos(a) ** 2),
+    ("csc", sp.csc(a) * sp.sin(a) ** 2, sp.sin(a), sp.Integer(2)),
+    ("tanh", sp.tanh(a) * sp.cosh(a), sp.sinh(a), sp.cosh(a)),
+    ("tanh squared", 1 - sp.tanh(a) ** 2, 1 / sp.cosh(a) ** 2, 1 + sp.tanh(a) ** 2),
+    ("sec and tan", sp.sec(a) ** 2 - sp.tan(a) ** 2, sp.Integer(1), sp.Integer(2)),
+    ("csc and cot", sp.csc(2 * a) - sp.cot(2 * a), sp.tan(a), sp.cot(a)),
+]
+
+
+@pytest.mark.parametrize("name, lhs, rhs, wrong", REWRITTEN, ids=[r[0] for r in REWRITTEN])
+def test_tan_cot_sec_csc_and_hyperbolic_functions_are_rewritten_exactly(name, lhs, rhs, wrong):
+    assert is_identity(lhs, rhs) is True
+    assert _algebraically_zero(lhs - rhs, []) is True
+    assert is_identity(lhs, wrong) is False
+    assert _algebraically_zero(lhs - wrong, []) is False
+
+
+def test_the_tolerance_is_relative_to_one_plus_the_size():
+    big = 10**10 * a
+    assert _numerically_equal([(big, big + sp.Rational(1, 10**32))], []) is True  # 1e-40 * 1e10 > 1e-32
+    assert _numerically_equal([(big, big + sp.Rational(1, 10**28))], []) is False
+    assert _numerically_equal([(sp.Integer(0), sp.Rational(15, 10**41))], []) is False  # 1.5e-40 > 1e-40
+
+
+def test_a_point_at_a_pole_says_nothing_and_the_others_still_decide():
+    """The first sample point (a = 1.48...) is a pole of a / floor(a/10); the next ones are not."""
+    pole = a / sp.floor(a / 10)
+    assert _numerically_equal([(pole, -a)], []) is True
+    assert _numerically_equal([(pole, a)], []) is False

@@ -181,8 +181,9 @@ def is_identity(lhs: object, rhs: object, *, unit: Iterable[object] = ()) -> boo
     if left.shape != right.shape:
         raise ValueError(f"the two sides have different shapes: {left.shape} and {right.shape}")
     units = _unit_components(unit)
-    real = {s: sp.Dummy(s.name, real=True) for s in (left.free_symbols | right.free_symbols)}
-    real.update({s: sp.Dummy(s.name, real=True) for comps in units for s in comps if s not in real})
+    real = {s: sp.Dummy(s.name, real=True) for s in (left.free_symbols | right.free_symbols)}  # pragma: no mutate -- a name only labels a dummy
+    # (symbols only a unit vector mentions appear in no side: their name and assumptions are unused)
+    real.update({s: sp.Dummy(s.name, real=True) for comps in units for s in comps if s not in real})  # pragma: no mutate -- see above
     left, right = left.xreplace(real), right.xreplace(real)
     units = [tuple(real[s] for s in comps) for comps in units]
     pairs = list(zip(left, right))
@@ -213,7 +214,8 @@ class _Relations:
         self.trailing.extend(trailing)
 
     def unit(self, comps: tuple[sp.Symbol, ...]) -> None:
-        self.add(comps[0], comps[1:], sum(c**2 for c in comps) - 1)
+        # (any component may lead: the leading terms stay squares of distinct variables, coprime)
+        self.add(comps[0], comps[1:], sum(c**2 for c in comps) - 1)  # pragma: no mutate -- see above
 
     def gens(self, expr: sp.Expr) -> list[sp.Expr]:
         """Generators for lex order: leading variables first, so each relation's leading term is a square."""
@@ -221,9 +223,10 @@ class _Relations:
         return list(dict.fromkeys(self.leading + self.trailing + others))
 
     def remainder(self, expr: sp.Expr) -> sp.Expr:
-        if not self.polys or not expr.free_symbols:
+        if not self.polys or not expr.free_symbols:  # pragma: no mutate -- a shortcut: reducing anyway gives expr
             return expr
-        _, rem = sp.reduced(expr, self.polys, *self.gens(expr), order="lex")
+        # (lex is the default order; any order of the variables keeps the leading terms coprime squares)
+        _, rem = sp.reduced(expr, self.polys, *self.gens(expr), order="lex")  # pragma: no mutate -- see above
         return rem
 
 
@@ -258,7 +261,8 @@ def _reduce_radicands(expr: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.E
     unit_symbols = {s for comps in units for s in comps}
 
     def reduce_base(power: sp.Pow) -> sp.Expr:
-        if power.exp.is_Rational and not power.exp.is_Integer and power.base.free_symbols & unit_symbols:
+        # (reducing any base modulo the relations is sound; the condition only spares work)
+        if power.exp.is_Rational and not power.exp.is_Integer and power.base.free_symbols & unit_symbols:  # pragma: no mutate -- see above
             return sp.Pow(relations.remainder(sp.expand(power.base)), power.exp)
         return power
 
@@ -280,7 +284,8 @@ def _linear_part(arg: sp.Expr, angles: set[sp.Symbol]) -> tuple[dict[sp.Symbol, 
         c, sym = term.as_coeff_Mul()
         if not (c.is_Rational and sym in angles):
             return None
-        coeffs[sym] = coeffs.get(sym, sp.Integer(0)) + c
+        # (after expand each angle has one term; negating all coefficients negates all angles alike)
+        coeffs[sym] = coeffs.get(sym, sp.Integer(0)) + c  # pragma: no mutate -- see above
     return coeffs, constant
 
 
@@ -393,18 +398,18 @@ def _numerically_equal(
     free = set().union(*(a.free_symbols | b.free_symbols for a, b in pairs))
     plain = sorted(free - set(unit_symbols), key=str)
     symbols = plain + unit_symbols
-    rng = random.Random(20180126)
+    rng = random.Random(20180126)  # pragma: no mutate -- any seed: fixed for reproducible runs
     flat = [side for pair in pairs for side in pair]
     with mpmath.workdps(digits):
         tolerance = mpmath.mpf(10) ** (20 - digits)
         try:
-            func = sp.lambdify(symbols, flat, modules="mpmath", cse=True)
+            func = sp.lambdify(symbols, flat, modules="mpmath", cse=True)  # pragma: no mutate -- cse only saves time
         except Exception as exc:  # a construct that has no numerical meaning to mpmath
             raise ValueError(f"the identity cannot be evaluated numerically: {exc}") from exc
         for _ in range(_SAMPLES):
-            values = {s: mpmath.mpf(rng.uniform(-2.0, 2.0)) for s in plain}
+            values = {s: mpmath.mpf(rng.uniform(-2.0, 2.0)) for s in plain}  # pragma: no mutate -- any range of points
             for comps in units:
-                raw = [mpmath.mpf(rng.gauss(0.0, 1.0)) for _ in comps]
+                raw = [mpmath.mpf(rng.gauss(0.0, 1.0)) for _ in comps]  # pragma: no mutate -- any spread: normalised next
                 length = mpmath.sqrt(sum(x * x for x in raw))
                 values.update({s: x / length for s, x in zip(comps, raw)})
             try:
