@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from .conftest import ROOT, toc_files
+from .conftest import ROOT, chapter_sources, toc_files
 
 pytestmark = pytest.mark.book
 
@@ -37,6 +37,60 @@ class Resources(HTMLParser):
             "stylesheet", "preload", "modulepreload", "icon", "prefetch", "manifest"
         }:
             self.loads.append(a["href"])
+
+
+VOID = {"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "meta", "source", "track", "wbr"}
+
+
+class Figures(HTMLParser):
+    """Each <figure id=...> of a page: the images inside it (src, alt) and its caption text."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.figures: dict[str, dict] = {}
+        self._open: list[tuple[str, int]] = []  # (figure id, depth at which it opened)
+        self._depth = 0
+        self._in_caption = 0
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        self._depth += 1
+        if tag == "figure" and a.get("id"):
+            self.figures[a["id"]] = {"images": [], "caption": ""}
+            self._open.append((a["id"], self._depth))
+        elif self._open and tag == "img":
+            self.figures[self._open[-1][0]]["images"].append((a.get("src", ""), a.get("alt", "")))
+        elif self._open and tag == "svg":
+            self.figures[self._open[-1][0]]["images"].append(("inline svg", ""))
+        elif self._open and tag == "figcaption":
+            self._in_caption += 1
+        if tag in VOID:  # void elements never close
+            self._depth -= 1
+
+    def handle_endtag(self, tag):
+        if tag in VOID:  # (<img/> calls this too)
+            return
+        if tag == "figcaption" and self._in_caption:
+            self._in_caption -= 1
+        if self._open and tag == "figure" and self._open[-1][1] == self._depth:
+            self._open.pop()
+        self._depth -= 1
+
+    def handle_data(self, data):
+        if self._open and self._in_caption:
+            self.figures[self._open[-1][0]]["caption"] += data
+
+
+def named_figures(path: Path) -> dict[str, dict]:
+    """The figures a chapter source names in its cells' mystnb metadata: name -> metadata."""
+    import jupytext
+
+    found = {}
+    for cell in jupytext.read(path).cells:
+        figure = cell.metadata.get("mystnb", {}).get("figure")
+        if cell.cell_type == "code" and figure and figure.get("name"):
+            found[figure["name"]] = cell.metadata["mystnb"]
+    return found
 
 
 def parse(path) -> Resources:
@@ -95,6 +149,28 @@ def test_chapter_one_has_its_theorem_figures_and_hidden_solutions(book):
     assert "dropdown" in res.classes and "solution" in " ".join(res.classes)
     assert "Traceback" not in html
     assert not re.search(r'class="[^"]*\b(traceback|stderr)\b', html)
+
+
+@pytest.mark.parametrize("path", chapter_sources(), ids=[p.stem for p in chapter_sources()])
+def test_every_named_figure_appears_with_its_image_and_caption(book, path):
+    """Each figure a chapter names is on its page: its image (a file that exists), the alt text
+    the chapter gives, and a caption."""
+    names = named_figures(path)
+    assert names, f"{path.stem} names no figure"
+    page = book.html / path.relative_to(ROOT).with_suffix(".html")
+    parser = Figures()
+    parser.feed(page.read_text(encoding="utf-8"))
+    for name, meta in names.items():
+        assert name in parser.figures, f"figure {name} is not on {page.name}"
+        figure = parser.figures[name]
+        assert len(figure["images"]) == 1, f"figure {name} shows {len(figure['images'])} images"
+        src, alt = figure["images"][0]
+        if src != "inline svg":
+            assert (page.parent / src).resolve().is_file(), f"figure {name}: {src} does not exist"
+        want_alt = meta.get("image", {}).get("alt")
+        if want_alt:
+            assert " ".join(alt.split()) == " ".join(str(want_alt).split()), f"figure {name}: alt text"
+        assert figure["caption"].strip(), f"figure {name} has no caption"
 
 
 def test_preface_credits_the_source_article_and_states_the_conventions(book):

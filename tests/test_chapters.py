@@ -284,6 +284,31 @@ def test_no_chapter_is_a_stored_notebook():
         assert path.is_file(), f"the toc lists {path.relative_to(ROOT)}, which does not exist"
 
 
+def is_plotting_call(node: ast.AST) -> bool:
+    return (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+            and isinstance(node.func.value, ast.Name) and node.func.value.id == "plotting")
+
+
+@pytest.mark.parametrize("path", CHAPTERS, ids=IDS)
+def test_figures_are_named_captioned_described_and_drawn_by_one_call(path):
+    """A figure cell is one call of a rotors.plotting function, with a fig- name, a caption and
+    alt text in its mystnb metadata; no plotting call draws an unnamed figure."""
+    for cell in code_cells(jupytext.read(path)):
+        tree = ast.parse(python_source(cell.source))
+        draws = any(is_plotting_call(n) for n in ast.walk(tree))
+        meta = cell.metadata.get("mystnb", {})
+        figure = meta.get("figure")
+        if not figure:
+            assert not draws, f"an unnamed figure: {cell.source.strip()}"
+            continue
+        name = figure.get("name", "")
+        assert re.fullmatch(r"fig-[a-z0-9-]+", name), f"figure name {name!r} must be fig-..."
+        assert str(figure.get("caption", "")).strip(), f"figure {name} has no caption"
+        assert str(meta.get("image", {}).get("alt", "")).strip(), f"figure {name} has no image: alt: text"
+        assert len(tree.body) == 1 and isinstance(tree.body[0], ast.Expr) and is_plotting_call(tree.body[0].value), (
+            f"figure {name}: the cell must be one call of a rotors.plotting function")
+
+
 # --- theorems and asserts ----------------------------------------------------------------------
 
 
