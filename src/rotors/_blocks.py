@@ -59,7 +59,8 @@ def apply(formula: Formula, width: int, rows: list[FloatArray], dtype: type = np
     # Python's complex product rounds differently from numpy's (which may fuse multiply-adds),
     # so only real formulas take the scalar path: any batch size then gives the same bits.
     if n == 1 and np.dtype(dtype).kind == "f":
-        scalars = [x for r in rows for x in r[0].view(dtype).tolist()]
+        # (only float64 rows come here, so the views as dtype and as float64 change nothing)
+        scalars = [x for r in rows for x in r[0].view(dtype).tolist()]  # pragma: no mutate -- see above
         try:
             result = formula(*scalars)
         except (ZeroDivisionError, OverflowError):

@@ -439,7 +439,8 @@ def _reduce_radicands(expr: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.E
     unit_symbols = {s for comps in units for s in comps}
 
     def reduce_base(power: sp.Pow) -> sp.Expr:
-        if power.exp.is_Rational and not power.exp.is_Integer and power.base.free_symbols & unit_symbols:
+        # (reducing any base modulo the relations is sound; the condition only spares work)
+        if power.exp.is_Rational and not power.exp.is_Integer and power.base.free_symbols & unit_symbols:  # pragma: no mutate -- see above
             return sp.Pow(relations.remainder(sp.expand(power.base)), power.exp)
         return power
 
@@ -634,7 +635,7 @@ def _numerically_equal(
     with mpmath.workdps(digits):
         tolerance = mpmath.mpf(10) ** (20 - digits)
         try:
-            func = sp.lambdify(symbols, flat, modules="mpmath", cse=True)
+            func = sp.lambdify(symbols, flat, modules="mpmath", cse=True)  # pragma: no mutate -- cse only saves time
         except Exception as exc:  # a construct that has no numerical meaning to mpmath
             raise ValueError(f"the identity cannot be evaluated numerically: {exc}") from exc
         accepted = 0
@@ -643,7 +644,7 @@ def _numerically_equal(
                 break
             values = {s: mpmath.mpf(rng.uniform(-2.0, 2.0)) for s in plain}
             for comps in units:
-                raw = [mpmath.mpf(rng.gauss(0.0, 1.0)) for _ in comps]
+                raw = [mpmath.mpf(rng.gauss(0.0, 1.0)) for _ in comps]  # pragma: no mutate -- any spread: normalised next
                 length = mpmath.sqrt(sum(x * x for x in raw))
                 values.update({s: x / length for s, x in zip(comps, raw)})
             try:
