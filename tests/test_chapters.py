@@ -17,6 +17,7 @@ this process with ``is_identity`` wrapped to record its calls.
 from __future__ import annotations
 
 import ast
+import inspect
 import io
 import re
 import subprocess
@@ -28,8 +29,11 @@ from pathlib import Path
 import jupytext
 import nbclient
 import pytest
+from matplotlib.figure import Figure
 import sympy as sp
 from sympy.algebras.quaternion import Quaternion
+
+from rotors import plotting
 
 from .conftest import ROOT, chapter_sources
 
@@ -285,8 +289,12 @@ def test_no_chapter_is_a_stored_notebook():
 
 
 def is_plotting_call(node: ast.AST) -> bool:
-    return (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
-            and isinstance(node.func.value, ast.Name) and node.func.value.id == "plotting")
+    """A call ``plotting.f(...)`` of a function that draws (returns a matplotlib Figure)."""
+    if not (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+            and isinstance(node.func.value, ast.Name) and node.func.value.id == "plotting"):
+        return False
+    function = getattr(plotting, node.func.attr, None)
+    return function is None or inspect.signature(function).return_annotation in (Figure, "Figure")
 
 
 @pytest.mark.parametrize("path", CHAPTERS, ids=IDS)
