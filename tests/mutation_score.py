@@ -66,6 +66,8 @@ def main() -> int:
     print(f"{'module':<22}{'killed':>8}{'total':>7}{'score':>8}   not killed")
     total = Counter()
     for module, counts in table.items():
+        if not counts:
+            continue  # a module with nothing to mutate (rotors.__init__)
         total += counts
         killed, n = counts["killed"] + counts["timeout"], sum(counts.values())
         rest = ", ".join(f"{k} {v}" for k, v in sorted(counts.items()) if k not in ("killed", "timeout"))

@@ -272,3 +272,38 @@ def test_a_point_at_a_pole_says_nothing_and_the_others_still_decide():
     pole = a / sp.floor(a / 10)
     assert _numerically_equal([(pole, -a)], []) is True
     assert _numerically_equal([(pole, a)], []) is False
+
+
+@pytest.mark.parametrize(
+    "lhs, rhs",
+    [
+        (sp.sin(64 * a), 2 * sp.sin(32 * a) * sp.cos(32 * a)),  # the largest multiple expanded
+        (sp.sin(40 * a), 2 * sp.sin(20 * a) * sp.cos(20 * a)),
+        (sp.sin(a - b), sp.sin(a) * sp.cos(b) - sp.cos(a) * sp.sin(b)),  # a negative multiple
+        (sp.cos(a / 2 - 3 * b), sp.cos(a / 2) * sp.cos(3 * b) + sp.sin(a / 2) * sp.sin(3 * b)),
+    ],
+)
+def test_multiples_up_to_64_and_negative_multiples_are_expanded(lhs, rhs):
+    assert _algebraically_zero(lhs - rhs, []) is True
+
+
+@pytest.mark.parametrize(
+    "lhs, rhs",
+    [
+        (sp.sin(a * b), sp.sin(a * c)),  # two opaque angles are two unknowns
+        (sp.sin(a + 1), sp.sin(a)),  # a constant 1 in the angle counts
+        (sp.sin(a + 1), sp.sin(a + 2)),  # the unknowns sin(1) and sin(2) are not the same
+        (sp.cos(a + sp.pi / 7), sp.cos(a + sp.pi / 9)),
+    ],
+)
+def test_the_algebra_alone_keeps_distinct_angles_apart(lhs, rhs):
+    assert _algebraically_zero(lhs - rhs, []) is False
+
+
+def test_conditions_without_relations_and_negative_infinity_are_refused():
+    with pytest.raises(ValueError, match=match("lhs contains a condition (Piecewise or a relation), which is not supported")):
+        is_identity(sp.Piecewise((a, sp.Symbol("p")), (0, True)), 0)
+    with pytest.raises(ValueError, match=match("rhs contains an undefined or infinite value: -oo")):
+        is_identity(a, -sp.oo)
+    with pytest.raises(ValueError, match=match("lhs contains an undefined or infinite value: -oo*a")):
+        is_identity(-sp.oo * a, a)

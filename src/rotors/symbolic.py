@@ -311,9 +311,11 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
     for part in linear.values():
         for sym, c in (part[0] if part else {}).items():
             denominators.setdefault(sym, []).append(int(c.q))
-    base = {sym: sp.Dummy(f"{sym.name}_base", real=True) for sym in denominators}
+    # (the base angles only stand for variables of polynomials: their names and assumptions are unused)
+    base = {sym: sp.Dummy(f"{sym.name}_base", real=True) for sym in denominators}  # pragma: no mutate -- see above
     scale = {sym: reduce(lcm, dens, 1) for sym, dens in denominators.items()}
-    rescale = {sym: scale[sym] * base[sym] for sym in base}
+    # (outside sin and cos an angle is a variable like any other: any invertible renaming decides alike)
+    rescale = {sym: scale[sym] * base[sym] for sym in base}  # pragma: no mutate -- see above
     # an argument that is not linear (sin(a*b), ...), or a multiple beyond _MAX_MULTIPLE, is an
     # angle of its own: still sound, only its relation to other angles is not used
     opaque: dict[sp.Expr, sp.Symbol] = {}
@@ -324,7 +326,7 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
     def pair(angle: sp.Expr) -> tuple[sp.Symbol, sp.Symbol]:
         """The variables (C, S) standing for cos and sin of ``angle``, with C^2 + S^2 = 1."""
         if angle not in cos_sin:
-            c, s = sp.Dummy("C"), sp.Dummy("S")
+            c, s = sp.Dummy("C"), sp.Dummy("S")  # pragma: no mutate -- names label dummies only
             relations.add(c, (s,), c**2 + s**2 - 1)
             cos_sin[angle] = (c, s)
         return cos_sin[angle]
@@ -356,7 +358,8 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
             cos_total, sin_total = cos_total * cos_n - sin_total * sin_n, sin_total * cos_n + cos_total * sin_n
         if constant != 0:
             cos_c, sin_c = sp.cos(constant), sp.sin(constant)
-            if cos_c.atoms(sp.cos, sp.sin) or sin_c.atoms(sp.cos, sp.sin):
+            # (sympy evaluates cos and sin of a constant together or not at all: either test decides)
+            if cos_c.atoms(sp.cos, sp.sin) or sin_c.atoms(sp.cos, sp.sin):  # pragma: no mutate -- see above
                 cos_c, sin_c = pair(constant)  # sin(1), cos(1): unknowns with their own relation
             cos_total, sin_total = cos_total * cos_c - sin_total * sin_c, sin_total * cos_c + cos_total * sin_c
         return cos_total, sin_total
@@ -364,7 +367,7 @@ def _normal_form(diff: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
     expr = diff.xreplace({f: expand(f)[0 if f.func is sp.cos else 1] for f in trig})
     expr = expr.xreplace(rescale)
 
-    imaginary = sp.Dummy("i")
+    imaginary = sp.Dummy("i")  # pragma: no mutate -- a name labels a dummy only
     relations.add(imaginary, (), imaginary**2 + 1)
     expr = expr.xreplace({sp.I: imaginary})
     for comps in units:
