@@ -69,3 +69,11 @@ def book(tmp_path_factory: pytest.TempPathFactory) -> Book:
     seconds = time.perf_counter() - start
     print(f"\nbook built in {seconds:.1f} s")
     return Book(out / "_build" / "html", proc.stdout + proc.stderr, proc.returncode, seconds)
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Under mutmut (`make mutants`), leave out the chapter-rule tests: they read the chapters'
+    text and never call the package, so they cannot kill a mutant, and a chapter being written
+    on another branch must not stop the mutation run."""
+    if os.environ.get("MUTANT_UNDER_TEST"):
+        items[:] = [item for item in items if item.path.name != "test_chapters.py"]
