@@ -75,5 +75,5 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
     """Under mutmut (`make mutants`), leave out the chapter-rule tests: they read the chapters'
     text and never call the package, so they cannot kill a mutant, and a chapter being written
     on another branch must not stop the mutation run."""
-    if os.environ.get("MUTANT_UNDER_TEST"):
+    if "MUTANT_UNDER_TEST" in os.environ:
         items[:] = [item for item in items if item.path.name != "test_chapters.py"]
