@@ -521,7 +521,7 @@ def _normal_form(
     def pair(angle: sp.Expr, is_real: bool = True) -> tuple[sp.Symbol, sp.Symbol]:
         """The variables (C, S) standing for cos and sin of ``angle``, with C^2 + S^2 = 1."""
         if angle not in cos_sin:
-            c, s = sp.Dummy("C"), sp.Dummy("S")
+            c, s = sp.Dummy("C"), sp.Dummy("S")  # pragma: no mutate -- names label dummies only
             relations.add(c, (s,), c**2 + s**2 - 1)
             cos_sin[angle] = (c, s)
             if is_real:
