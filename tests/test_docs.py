@@ -49,7 +49,10 @@ def test_public_functions_have_examples():
     for module in ("rotors.planar", "rotors.rodrigues", "rotors.quaternion", "rotors.symbolic"):
         mod = importlib.import_module(module)
         for name in mod.__all__:
-            assert ">>> " in (getattr(mod, name).__doc__ or ""), f"{module}.{name} has no example"
+            obj = getattr(mod, name)
+            if not callable(obj):  # a documented constant, such as GIMBAL_LOCK_THRESHOLD
+                continue
+            assert ">>> " in (obj.__doc__ or ""), f"{module}.{name} has no example"
 
 
 def test_pytest_runs_doctests_exactly():

@@ -131,7 +131,8 @@ def test_apply_runs_consecutive_cache_sized_blocks(n):
         return x + y, x * y
 
     rows = [np.arange(2.0 * n).reshape(n, 2)]
-    out = _blocks.apply(formula, 2, rows)
+    out, finite = _blocks.apply(formula, 2, rows)
+    assert finite
     sizes = [len(block) for block in seen]
     expected = [_blocks.BLOCK_ROWS] * (n // _blocks.BLOCK_ROWS) + ([n % _blocks.BLOCK_ROWS] if n % _blocks.BLOCK_ROWS else [])
     assert sizes == expected
@@ -146,25 +147,28 @@ def test_apply_on_one_row_calls_the_formula_on_python_floats():
         calls.append((type(x), type(z)))
         return (x - y, y * z)
 
-    out = _blocks.apply(formula, 2, [np.array([[1.5, 2.0]]), np.array([[4.0]])])
+    out, finite = _blocks.apply(formula, 2, [np.array([[1.5, 2.0]]), np.array([[4.0]])])
+    assert finite
     assert calls == [(float, float)]
     assert out.shape == (1, 2) and out.dtype == np.float64
     np.testing.assert_array_equal(out, [[-0.5, 8.0]])
 
 
 def test_apply_on_one_row_turns_a_division_by_zero_into_nan():
-    out = _blocks.apply(lambda x: (1.0 / x, x), 2, [np.array([[0.0]])])
+    out, finite = _blocks.apply(lambda x: (1.0 / x, x), 2, [np.array([[0.0]])])
     assert np.isnan(out).all() and out.shape == (1, 2)
+    assert not finite
 
 
 def test_apply_pairs_floats_as_complex_numbers_on_request():
     q = np.array([[1.0, 2.0, 3.0, 4.0], [0.5, -1.0, 0.0, 2.0]])
     for rows in (q, q[:1]):
-        out = _blocks.apply(lambda a, b: (a * 1j, b.conjugate()), 4, [rows], np.complex128)
+        out, finite = _blocks.apply(lambda a, b: (a * 1j, b.conjugate()), 4, [rows], np.complex128)
+        assert finite
         expected = np.stack([-rows[:, 1], rows[:, 0], rows[:, 2], -rows[:, 3]], axis=1)
         np.testing.assert_array_equal(out, expected)
 
 
 def test_apply_on_an_empty_batch():
-    out = _blocks.apply(lambda x, y: (x, y), 2, [np.empty((0, 2))])
-    assert out.shape == (0, 2)
+    out, finite = _blocks.apply(lambda x, y: (x, y), 2, [np.empty((0, 2))])
+    assert out.shape == (0, 2) and finite

@@ -68,6 +68,21 @@ class GimbalLockWarning(UserWarning):
     difference of the first and third angles is determined by the rotation. Filter it with
     ``warnings.simplefilter("ignore", rotors.GimbalLockWarning)`` or catch it with
     ``warnings.catch_warnings``.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> import numpy as np
+    >>> import rotors
+    >>> from rotors import quaternion as qt
+    >>> q = qt.from_euler("ZYX", [0.3, np.pi / 2, 0.1])   # pitch exactly 90 degrees
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always", rotors.GimbalLockWarning)
+    ...     angles = qt.to_euler(q, "ZYX")
+    >>> [w.category.__name__ for w in caught]
+    ['GimbalLockWarning']
+    >>> bool(np.allclose(qt.to_matrix(qt.from_euler("ZYX", angles)), qt.to_matrix(q)))
+    True
     """
 
     __module__ = "rotors"  # its public name: rotors.GimbalLockWarning
