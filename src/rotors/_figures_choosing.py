@@ -336,7 +336,7 @@ def reference_chain(factors: ArrayLike, kind: str, every: int = 1) -> np.ndarray
     about :math:`10^{-19}` per operation, so the order of the products no longer matters), and
     the block products are chained; the result is rounded to float64 at the end. Where
     ``longdouble`` is no wider than float64 the products are computed with
-    :mod:`decimal` at 40 digits instead (slower, the same answer).
+    ``decimal`` at 40 digits instead (slower, the same answer).
 
     Examples
     --------
