@@ -46,7 +46,8 @@ def test_docstring_examples_are_exact(module):
 
 
 def test_public_functions_have_examples():
-    for module in ("rotors.planar", "rotors.rodrigues", "rotors.quaternion", "rotors.symbolic"):
+    for module in ("rotors.planar", "rotors.rodrigues", "rotors.quaternion", "rotors.compare",
+                   "rotors.symbolic"):
         mod = importlib.import_module(module)
         for name in mod.__all__:
             obj = getattr(mod, name)

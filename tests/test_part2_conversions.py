@@ -15,6 +15,7 @@ from sympy.algebras.quaternion import Quaternion
 
 import rotors
 from rotors import plotting, symbolic
+from rotors._figures_matrix import _naive_from_matrix
 from rotors import quaternion as qt
 
 S, X, Y, Z = sp.symbols("s x y z", real=True)
@@ -135,7 +136,7 @@ def test_naive_formula_is_the_first_row_and_agrees_away_from_half_turns():
     rng = np.random.default_rng(71)
     q = qt.canonical(qt.normalize(rng.normal(size=(500, 4))))
     q = q[q[:, 0] > 0.3]
-    np.testing.assert_allclose(plotting.naive_from_matrix(qt.to_matrix(q)), q, atol=1e-13)
+    np.testing.assert_allclose(_naive_from_matrix(qt.to_matrix(q)), q, atol=1e-13)
 
 
 def test_naive_formula_fails_near_a_half_turn_and_from_matrix_does_not():
@@ -147,14 +148,14 @@ def test_naive_formula_fails_near_a_half_turn_and_from_matrix_does_not():
     def dist(p):
         return np.minimum(np.linalg.norm(p - q, axis=-1), np.linalg.norm(p + q, axis=-1))
 
-    naive, robust = dist(plotting.naive_from_matrix(R)), dist(qt.from_matrix(R))
+    naive, robust = dist(_naive_from_matrix(R)), dist(qt.from_matrix(R))
     assert robust.max() < 1e-15
     assert np.nanmax(naive) > 0.5  # order one, near the half-turn
     usable = (delta >= 1e-7) & (delta <= 1e-2)
     slope = np.polyfit(np.log10(delta[usable]), np.log10(naive[usable]), 1)[0]
     assert -2.5 < slope < -1.5
     # the exact half-turn: 0 / 0
-    assert np.isnan(plotting.naive_from_matrix(np.diag([1.0, -1.0, -1.0]))).any()
+    assert np.isnan(_naive_from_matrix(np.diag([1.0, -1.0, -1.0]))).any()
 
 
 def test_naive_error_figure_draws_the_measured_errors():
@@ -174,6 +175,21 @@ def test_naive_error_figure_draws_the_measured_errors():
     # an axis where rounding gives 1 + tr R < 0: marked as inf or NaN
     fig = plotting.matrix_to_quaternion_error((1.0, 2.0, 2.0))
     assert "naive: inf or NaN" in [line.get_label() for line in fig.axes[0].get_lines()]
+
+
+def test_naive_error_figure_draws_the_formula_it_is_given():
+    """Chapter 7 passes its own naive formula: the figure draws that function's errors."""
+    axis, delta = (2.0, 3.0, 6.0), np.logspace(-8, 0, 9)
+    q = qt.from_axis_angle(axis, np.pi - delta)
+    given = lambda R: _naive_from_matrix(R) * np.array([1.0, 1.0, 1.0, 1.0 + 1e-3])  # noqa: E731
+    drawn = plotting.matrix_to_quaternion_error(axis, delta, naive=given).axes[0].get_lines()[0]
+    error = np.minimum(np.linalg.norm(given(qt.to_matrix(q)) - q, axis=-1),
+                       np.linalg.norm(given(qt.to_matrix(q)) + q, axis=-1))
+    np.testing.assert_allclose(drawn.get_ydata(), np.maximum(error, 2.0**-60))
+    default = plotting.matrix_to_quaternion_error(axis, delta).axes[0].get_lines()[0]
+    assert not np.allclose(default.get_ydata(), drawn.get_ydata())
+    with pytest.raises(ValueError, match="naive must return"):
+        plotting.matrix_to_quaternion_error(axis, delta, naive=lambda R: R)
 
 
 # --- angle extraction ----------------------------------------------------------------------------

@@ -263,7 +263,7 @@ def test_squad_is_c1_at_the_keys_and_piecewise_slerp_is_not(seed):
     for h in (1e-4, 1e-5):
         jumps, slerp_jumps = [], []
         for key in (1.0, 2.0, 3.0):
-            for curve, out in ((qt.squad, jumps), (plotting.piecewise_slerp, slerp_jumps)):
+            for curve, out in ((qt.squad, jumps), (qt.piecewise_slerp, slerp_jumps)):
                 q = curve(keys, np.array([key - h, key, key + h]))
                 left, right = (q[1] - q[0]) / h, (q[2] - q[1]) / h
                 out.append(np.linalg.norm(right - left))
@@ -277,7 +277,7 @@ def test_squad_of_evenly_spaced_keys_on_one_great_circle_is_slerp():
     aligned, controls = qt.squad_controls(keys)
     np.testing.assert_allclose(controls, aligned, atol=1e-15)
     t = np.linspace(0.0, 3.0, 31)
-    np.testing.assert_allclose(qt.squad(keys, t), plotting.piecewise_slerp(keys, t), atol=1e-15)
+    np.testing.assert_allclose(qt.squad(keys, t), qt.piecewise_slerp(keys, t), atol=1e-15)
 
 
 def test_squad_of_two_keys_is_slerp_and_sign_flips_change_nothing():
@@ -359,8 +359,8 @@ def test_squad_rates_figure_draws_body_rates():
     keys = qt.from_euler("ZYX", [[0, 0, 0], [1.0, 0.3, 0], [1.5, -0.4, 0.8], [2.5, 0, 0.2]])
     fig = plotting.squad_rates(keys, samples_per_segment=50)
     t = np.linspace(0.0, 3.0, 151)
-    for ax, curve in zip(fig.axes, (plotting.piecewise_slerp, qt.squad)):
-        omega = plotting.body_rates(curve(keys, t), t[1] - t[0])
+    for ax, curve in zip(fig.axes, (qt.piecewise_slerp, qt.squad)):
+        omega = qt.body_rates(curve(keys, t), t[1] - t[0])
         drawn = np.array([line.get_ydata() for line in ax.get_lines()[:3]]).T
         np.testing.assert_allclose(drawn, omega, atol=1e-12)
     top = np.array([line.get_ydata() for line in fig.axes[0].get_lines()[:3]]).T
@@ -368,17 +368,3 @@ def test_squad_rates_figure_draws_body_rates():
     for segment in range(3):
         block = top[segment * 50:(segment + 1) * 50]
         assert np.ptp(block, axis=0).max() < 1e-9
-
-
-def test_body_rates_of_a_constant_turn():
-    omega = np.array([0.3, -0.4, 1.2])
-    t = np.linspace(0.0, 2.0, 21)
-    q = qt.mul(qt.from_euler("ZYX", [0.1, 0.2, 0.3]), qt.exp(qt.pure(t[:, None] * omega / 2)))
-    np.testing.assert_allclose(plotting.body_rates(q, 0.1), np.broadcast_to(omega, (20, 3)), atol=1e-13)
-
-
-def test_nlerp_and_euler_lerp_end_at_the_keys():
-    for method in (plotting.nlerp, plotting.euler_lerp):
-        ends = method(Q_START, Q_END, np.array([0.0, 1.0]))
-        assert qt.angle_between(ends[0], Q_START) < 1e-7
-        assert qt.angle_between(ends[1], Q_END) < 1e-7

@@ -37,6 +37,17 @@ def extents(fig, artists):
 # --- every figure --------------------------------------------------------------------------------
 
 
+@pytest.mark.parametrize("name", plotting.__all__)
+def test_plotting_exports_only_functions_that_return_a_figure(name):
+    """Computations live in rotors.quaternion and rotors.compare; plotting only draws."""
+    import inspect
+    import typing
+
+    function = getattr(plotting, name)
+    assert inspect.isfunction(function), name
+    assert typing.get_type_hints(function)["return"] is Figure, name
+
+
 @pytest.mark.parametrize("name", FIGURES)
 def test_figures_have_an_opaque_light_face_for_the_dark_theme(name):
     fig = FIGURES[name]()

@@ -4,7 +4,9 @@ Modules, one idea each, in the order the book introduces them:
 
 - :mod:`rotors.planar`: unit complex numbers as rotors of the plane (chapter 1);
 - :mod:`rotors.rodrigues`: axis-angle rotation of 3-vectors by Rodrigues' formula (chapter 2);
-- :mod:`rotors.quaternion`: Hamilton quaternions as (..., 4) arrays, scalar first (chapters 3-5);
+- :mod:`rotors.quaternion`: Hamilton quaternions as (..., 4) arrays, scalar first (chapters 3-10);
+- :mod:`rotors.compare`: measuring representations against each other: cost, drift, repair,
+  singularities (chapter 10);
 - :mod:`rotors.symbolic`: :func:`~rotors.symbolic.is_identity`, the checker behind every theorem;
 - :mod:`rotors.plotting`: the book's figures.
 
@@ -18,8 +20,8 @@ Conventions: scalar-first quaternions ``[s, x, y, z]``, Hamilton product (ij = k
 rotations v' = q v q^-1, right-handed axes, radians.
 """
 
-from . import planar, quaternion, rodrigues
+from . import compare, planar, quaternion, rodrigues
 from ._euler import GimbalLockWarning
 
-__all__ = ["planar", "rodrigues", "quaternion", "GimbalLockWarning"]
+__all__ = ["planar", "rodrigues", "quaternion", "compare", "GimbalLockWarning"]
 __version__ = "0.1.0"

@@ -7,13 +7,15 @@ face colour, so that the figure reads the same in the book's light and dark them
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 from matplotlib.figure import Figure
 from numpy.typing import ArrayLike
 
 from . import quaternion
 
-__all__ = ["double_cover", "naive_from_matrix", "matrix_to_quaternion_error", "gimbal_lock"]
+__all__ = ["double_cover", "matrix_to_quaternion_error", "gimbal_lock"]
 
 _FACE = "#fbfbf8"  # light and opaque: dark text on it stays legible in a dark theme
 _COMPONENTS = ("$s$", "$x$", "$y$", "$z$")
@@ -84,18 +86,19 @@ def double_cover(axis: ArrayLike = (2.0, 3.0, 6.0), samples: int = 401) -> Figur
     return fig
 
 
-def naive_from_matrix(R: ArrayLike) -> np.ndarray:
+def _naive_from_matrix(R: ArrayLike) -> np.ndarray:
     r"""Return the textbook quaternion of ``R``: :math:`s = \tfrac12\sqrt{1 + \operatorname{tr} R}`, :math:`\mathbf{u} = (R_{32} - R_{23}, R_{13} - R_{31}, R_{21} - R_{12})/(4s)`.
 
-    Drawn for contrast with :func:`rotors.quaternion.from_matrix`: this formula divides by
-    :math:`s`, which vanishes at a half-turn, so it loses accuracy near one and returns inf or
-    NaN where rounding makes :math:`1 + \operatorname{tr} R \le 0`. Not for use.
+    Chapter 7's counter-example, defined there, and drawn (by default) for contrast with
+    :func:`rotors.quaternion.from_matrix`: this formula divides by :math:`s`, which vanishes
+    at a half-turn, so it loses accuracy near one and returns inf or NaN where rounding makes
+    :math:`1 + \operatorname{tr} R \le 0`. Not for use.
 
     Examples
     --------
     >>> import numpy as np
-    >>> from rotors import plotting
-    >>> plotting.naive_from_matrix(np.eye(3))
+    >>> from rotors._figures_matrix import _naive_from_matrix
+    >>> _naive_from_matrix(np.eye(3))
     array([1., 0., 0., 0.])
     """
     m = np.asarray(R, dtype=float)
@@ -105,14 +108,18 @@ def naive_from_matrix(R: ArrayLike) -> np.ndarray:
         return np.concatenate([s[..., None], u / (4.0 * s[..., None])], axis=-1)
 
 
-def matrix_to_quaternion_error(axis: ArrayLike = (2.0, 3.0, 6.0), distances: ArrayLike | None = None) -> Figure:
+def matrix_to_quaternion_error(axis: ArrayLike = (2.0, 3.0, 6.0), distances: ArrayLike | None = None,
+                               naive: Callable[[np.ndarray], ArrayLike] | None = None) -> Figure:
     r"""Plot the error of two matrix-to-quaternion methods for turns by :math:`\pi - \delta`.
 
     For each distance :math:`\delta` from a half-turn, :math:`q` is
     :func:`rotors.quaternion.from_axis_angle` of ``axis`` and :math:`\pi - \delta`, and
     :math:`R` its :func:`~rotors.quaternion.to_matrix`. Drawn on log scales: the distance
-    :math:`|\hat q - q|` (the smaller of :math:`\hat q \mp q`) for :func:`naive_from_matrix` and
-    for :func:`rotors.quaternion.from_matrix`. Distances where the naive formula returns inf
+    :math:`|\hat q - q|` (the smaller of :math:`\hat q \mp q`) for the naive formula
+    ``naive`` (a function of the matrices (n, 3, 3); by default the textbook formula
+    :math:`s = \tfrac12\sqrt{1 + \operatorname{tr} R}`,
+    :math:`\mathbf{u} = (R_{32} - R_{23}, R_{13} - R_{31}, R_{21} - R_{12})/(4s)`, as chapter 7
+    writes it) and for :func:`rotors.quaternion.from_matrix`. Distances where the naive formula returns inf
     or NaN (where rounding makes :math:`1 + \operatorname{tr} R \le 0`), if any, are marked
     with crosses at 1.
 
@@ -130,7 +137,11 @@ def matrix_to_quaternion_error(axis: ArrayLike = (2.0, 3.0, 6.0), distances: Arr
     def error(estimate: np.ndarray) -> np.ndarray:
         return np.minimum(np.linalg.norm(estimate - q, axis=-1), np.linalg.norm(estimate + q, axis=-1))
 
-    naive, robust = error(naive_from_matrix(R)), error(quaternion.from_matrix(R))
+    formula = _naive_from_matrix if naive is None else naive
+    naive_q = np.asarray(formula(R), dtype=float)
+    if naive_q.shape != q.shape:
+        raise ValueError(f"naive must return quaternions of shape {q.shape}, got {naive_q.shape}")
+    naive, robust = error(naive_q), error(quaternion.from_matrix(R))
     floor = 2.0**-60  # an exact answer is drawn at the bottom of the log axis
     finite = np.isfinite(naive)
     fig = Figure(figsize=(6.4, 3.8), layout="constrained", facecolor=_FACE)

@@ -16,10 +16,11 @@ from matplotlib.figure import Figure
 from numpy.typing import ArrayLike
 
 from . import quaternion
+from .compare import euler_lerp
 
 __all__ = [
-    "lerp", "nlerp", "euler_lerp", "piecewise_slerp", "body_rates", "interpolation_plane",
-    "interpolation_speed", "short_path", "squad_rates", "small_angle_error", "gyro_integration",
+    "interpolation_plane", "interpolation_speed", "short_path", "squad_rates", "small_angle_error",
+    "gyro_integration",
 ]
 
 _FACE = "#fbfbf8"  # light and opaque: dark text on it stays legible in a dark theme
@@ -34,89 +35,6 @@ def _axes(fig: Figure, *args, **kwargs) -> Axes:
     ax.tick_params(labelsize=_FONT - 1)
     ax.grid(True, color="0.9")
     return ax
-
-
-def lerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> np.ndarray:
-    r"""Return the straight chord :math:`(1-t)\,q_0 + t\,q_1` (not unit length in between).
-
-    Examples
-    --------
-    >>> from rotors import plotting
-    >>> plotting.lerp([1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], 0.5)
-    array([0.5, 0.5, 0. , 0. ])
-    """
-    a, b = np.asarray(q0, dtype=float), np.asarray(q1, dtype=float)
-    tt = np.asarray(t, dtype=float)[..., None]
-    return (1.0 - tt) * a + tt * b
-
-
-def nlerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> np.ndarray:
-    r"""Return the chord :func:`lerp` pushed out to the unit sphere, :math:`\mathrm{lerp}/|\mathrm{lerp}|`.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from rotors import plotting
-    >>> np.round(plotting.nlerp([1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], 0.5), 6)
-    array([0.707107, 0.707107, 0.      , 0.      ])
-    """
-    return quaternion.normalize(lerp(q0, q1, t))
-
-
-def euler_lerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike, seq: str = "ZYX") -> np.ndarray:
-    r"""Interpolate the Euler angles of ``q0`` and ``q1`` (sequence ``seq``) linearly, then convert back.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from rotors import plotting, quaternion as qt
-    >>> q1 = qt.from_axis_angle([0.0, 0.0, 1.0], 1.0)
-    >>> np.round(plotting.euler_lerp([1.0, 0.0, 0.0, 0.0], q1, 0.5), 6)
-    array([0.968912, 0.      , 0.      , 0.247404])
-    """
-    e0 = quaternion.to_euler(q0, seq)
-    e1 = quaternion.to_euler(q1, seq)
-    tt = np.asarray(t, dtype=float)[..., None]
-    return quaternion.from_euler(seq, (1.0 - tt) * e0 + tt * e1)
-
-
-def piecewise_slerp(keys: ArrayLike, t: ArrayLike) -> np.ndarray:
-    r"""Slerp from key :math:`q_i` to :math:`q_{i+1}` for :math:`i \le t \le i+1` (sign-aligned keys, as in squad).
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from rotors import plotting, quaternion as qt
-    >>> keys = qt.from_axis_angle([0.0, 0.0, 1.0], [0.0, 1.0, 3.0])
-    >>> np.round(qt.to_axis_angle(plotting.piecewise_slerp(keys, [0.5, 1.5]))[1], 12)
-    array([0.5, 2. ])
-    """
-    q, _ = quaternion.squad_controls(keys)
-    tt = np.asarray(t, dtype=float)
-    i = np.clip(np.floor(tt).astype(np.intp), 0, len(q) - 2)
-    return quaternion.slerp(q[i], q[i + 1], tt - i)
-
-
-def body_rates(q: ArrayLike, dt: float) -> np.ndarray:
-    r"""Return the body angular velocity between successive samples, :math:`2\log(q_k^{*}q_{k+1})/\Delta t`.
-
-    The vector part of the result, one row fewer than ``q``: the rotation vector of the step
-    from :math:`q_k` to :math:`q_{k+1}`, measured in the body frame of :math:`q_k`, divided by
-    the time step. It is the exact rate of a constant-rate turn, and the average rate of any
-    other motion over the step (to second order).
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from rotors import plotting, quaternion as qt
-    >>> q = qt.from_axis_angle([0.0, 0.0, 1.0], [0.0, 0.1, 0.2])
-    >>> np.round(plotting.body_rates(q, 0.1), 12) + 0.0
-    array([[0., 0., 1.],
-           [0., 0., 1.]])
-    """
-    arr = np.asarray(q, dtype=float)
-    step = quaternion.mul(quaternion.conj(arr[:-1]), arr[1:])
-    return quaternion.to_rotvec(step) / dt
 
 
 def interpolation_plane(q0: ArrayLike, q1: ArrayLike, samples: int = 9) -> Figure:
@@ -144,7 +62,7 @@ def interpolation_plane(q0: ArrayLike, q1: ArrayLike, samples: int = 9) -> Figur
     ax = _axes(fig)
     circle = np.linspace(0.0, 2.0 * np.pi, 361)
     ax.plot(np.cos(circle), np.sin(circle), color=_GUIDE, lw=1.0, label="unit circle")
-    styles = {"lerp (chord)": (lerp, "s", 7, "none"), "nlerp": (nlerp, "o", 7, "none"),
+    styles = {"lerp (chord)": (quaternion.lerp, "s", 7, "none"), "nlerp": (quaternion.nlerp, "o", 7, "none"),
               "slerp": (quaternion.slerp, "o", 3.5, None)}
     for name, (method, marker, size, face) in styles.items():
         q = method(a, b, t)
@@ -169,7 +87,7 @@ def interpolation_speed(q0: ArrayLike, q1: ArrayLike, seq: str = "ZYX", samples:
     ``samples`` equally spaced :math:`t` in :math:`[0, 1]`) divided by the step in :math:`t`,
     in degrees per unit of :math:`t`, drawn at the midpoints of the steps. lerp and nlerp give
     the same rotations (one is a positive multiple of the other), so their curves coincide;
-    the Euler angles use :func:`euler_lerp` with ``seq``.
+    the Euler angles use :func:`rotors.compare.euler_lerp` with ``seq``.
 
     Examples
     --------
@@ -181,7 +99,7 @@ def interpolation_speed(q0: ArrayLike, q1: ArrayLike, seq: str = "ZYX", samples:
     """
     t = np.linspace(0.0, 1.0, samples)
     mid = (t[:-1] + t[1:]) / 2.0
-    methods = {"lerp": lerp, "nlerp": nlerp, "slerp": quaternion.slerp,
+    methods = {"lerp": quaternion.lerp, "nlerp": quaternion.nlerp, "slerp": quaternion.slerp,
                "Euler angles": lambda a, b, s: euler_lerp(a, b, s, seq)}
     fig = Figure(figsize=(6.4, 3.6), layout="constrained", facecolor=_FACE)
     ax = _axes(fig)
@@ -238,9 +156,9 @@ def short_path(q0: ArrayLike, q1: ArrayLike, samples: int = 201) -> Figure:
 def squad_rates(keys: ArrayLike, samples_per_segment: int = 200) -> Figure:
     r"""Plot the body angular velocity of piecewise slerp and of squad through ``keys``.
 
-    Keys sit at :math:`t = 0, 1, \dots, n-1`; the rates are :func:`body_rates` of each curve
+    Keys sit at :math:`t = 0, 1, \dots, n-1`; the rates are :func:`rotors.quaternion.body_rates` of each curve
     sampled at ``samples_per_segment`` steps per segment, in radians per unit of :math:`t`.
-    Top panel: piecewise :func:`piecewise_slerp`; bottom: :func:`rotors.quaternion.squad`. One
+    Top panel: :func:`rotors.quaternion.piecewise_slerp`; bottom: :func:`rotors.quaternion.squad`. One
     line per component :math:`\omega_x, \omega_y, \omega_z`; dashed vertical lines at the keys.
 
     Examples
@@ -258,8 +176,9 @@ def squad_rates(keys: ArrayLike, samples_per_segment: int = 200) -> Figure:
     fig = Figure(figsize=(6.4, 4.8), layout="constrained", facecolor=_FACE)
     top = _axes(fig, 2, 1, 1)
     bottom = _axes(fig, 2, 1, 2, sharex=top)
-    for ax, curve, title in ((top, piecewise_slerp, "piecewise slerp"), (bottom, quaternion.squad, "squad")):
-        omega = body_rates(curve(keys, t), dt)
+    for ax, curve, title in ((top, quaternion.piecewise_slerp, "piecewise slerp"),
+                             (bottom, quaternion.squad, "squad")):
+        omega = quaternion.body_rates(curve(keys, t), dt)
         for n_axis, name in enumerate("xyz"):
             ax.plot(mid, omega[:, n_axis], color=f"C{n_axis}", lw=1.8, label=rf"$\omega_{name}$")
         for key in range(n):

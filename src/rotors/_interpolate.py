@@ -5,7 +5,10 @@ The unit quaternion of a turn by :math:`\theta` about :math:`\mathbf{k}` is the 
 just as :math:`e^{i\theta}` is the rotor of the plane, and :func:`~rotors.quaternion.log`
 undoes it. Spherical linear interpolation walks from :math:`q_0` to :math:`q_1` along the
 great circle of the unit sphere in four dimensions, :math:`q(t) = q_0\,(q_0^{*}q_1)^{t}`: a
-turn about one fixed axis at constant angular speed.
+turn about one fixed axis at constant angular speed. The two simpler interpolations that
+chapter 8 compares with it are here too: :func:`~rotors.quaternion.lerp`, the straight chord
+of 4-vectors, and :func:`~rotors.quaternion.nlerp`, the chord pushed out to the unit sphere,
+which passes through the same rotations as slerp but not at constant speed.
 
 Every angle here is an :math:`\operatorname{atan2}` of two lengths, never an arccos, and every
 quotient :math:`\sin(x)/x` is evaluated as written (it has no cancellation) with its limit 1 at
@@ -20,7 +23,7 @@ from numpy.typing import ArrayLike
 from . import _checks
 from ._checks import FloatArray
 
-__all__ = ["exp", "log", "slerp", "angle_between"]
+__all__ = ["exp", "log", "lerp", "nlerp", "slerp", "angle_between"]
 
 _LN2 = float(np.log(2.0))
 
@@ -142,6 +145,88 @@ def log(q: ArrayLike) -> FloatArray:
     vector = u * factor[..., None]
     vector[..., 0] += np.where(has_axis, 0.0, angle)  # on the real axis: angle 0 or pi, along x
     return np.concatenate([real[..., None], vector], axis=-1) + 0.0
+
+
+def _chord(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> FloatArray:
+    """Return (1 - t) q0 + t q1 for checked arguments, broadcast element-wise."""
+    a = _checks.quaternion(q0, "q0")
+    b = _checks.quaternion(q1, "q1")
+    tt = _checks.finite(t, "t")
+    shape = _checks.batch_shape(a.shape[:-1], b.shape[:-1], tt.shape, names="q0, q1 and t")
+    out = (1.0 - tt)[..., None] * a + tt[..., None] * b
+    return np.broadcast_to(out, shape + (4,)) + 0.0
+
+
+def lerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> FloatArray:
+    r"""Return the straight chord :math:`(1-t)\,q_0 + t\,q_1` of 4-vectors (not unit length in between).
+
+    The ends are used as given: no normalisation and no choice of sign, so for unit ends with
+    :math:`q_0\cdot q_1 < 0` the chord takes the long way round. In the middle of the chord
+    between unit ends at angle :math:`\Omega` apart on the sphere the length is
+    :math:`\cos(\Omega/2)`; as a rotation, ``lerp`` is the same as :func:`nlerp` (a positive
+    multiple of it), which is what a reader of the sandwich :math:`q\,\mathbf{v}\,q^{-1}`
+    sees.
+
+    Parameters
+    ----------
+    q0, q1 : array_like, shape (..., 4)
+    t : array_like, shape (...)
+        The leading shapes of ``q0``, ``q1`` and the shape of ``t`` broadcast element-wise.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Raises
+    ------
+    ValueError
+        On NaN or inf in any argument, a trailing axis not of length 4, shapes that do not
+        broadcast, or input that is not real numbers.
+
+    Examples
+    --------
+    >>> from rotors import quaternion as qt
+    >>> qt.lerp([1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], 0.5)
+    array([0.5, 0.5, 0. , 0. ])
+    """
+    return _chord(q0, q1, t)
+
+
+def nlerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> FloatArray:
+    r"""Return the chord :func:`lerp` pushed out to the unit sphere, :math:`\mathrm{lerp}/|\mathrm{lerp}|`.
+
+    The ends are used as given (no sign choice, unlike :func:`slerp`). The path runs through
+    the same rotations as slerp between the same ends, but its angular speed is not constant:
+    faster in the middle, slower near the ends.
+
+    Parameters
+    ----------
+    q0, q1 : array_like, shape (..., 4)
+    t : array_like, shape (...)
+        The leading shapes of ``q0``, ``q1`` and the shape of ``t`` broadcast element-wise.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        Unit quaternions.
+
+    Raises
+    ------
+    ValueError
+        Where the chord passes through zero (``q1`` a negative multiple of ``q0``); on NaN or
+        inf in any argument, a trailing axis not of length 4, shapes that do not broadcast, or
+        input that is not real numbers.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import quaternion as qt
+    >>> np.round(qt.nlerp([1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], 0.5), 6)
+    array([0.707107, 0.707107, 0.      , 0.      ])
+    """
+    chord = _chord(q0, q1, t)
+    mantissa, _ = _checks.nonzero_rows(chord, "the chord from q0 to q1", "point (q1 is a negative multiple of q0)")
+    return _checks.unit_rows(mantissa)
 
 
 def _unit_pair(q0: ArrayLike, q1: ArrayLike, names: tuple[str, str]) -> tuple[FloatArray, FloatArray]:

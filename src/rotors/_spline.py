@@ -16,6 +16,10 @@ chosen so that the curve passes through every key with the same tangent on both 
 
     \operatorname{squad}(h) = \operatorname{slerp}\big(\operatorname{slerp}(q_i, q_{i+1}, h),\;
     \operatorname{slerp}(a_i, a_{i+1}, h),\; 2h(1-h)\big), \qquad 0 \le h \le 1 .
+
+:func:`~rotors.quaternion.piecewise_slerp` is the curve squad improves on, and
+:func:`~rotors.quaternion.body_rates` measures the angular velocity of any sampled path, so
+that the jumps of the one and the smoothness of the other can be seen.
 """
 
 from __future__ import annotations
@@ -25,8 +29,9 @@ from numpy.typing import ArrayLike
 
 from . import _checks
 from ._interpolate import exp, log, slerp
+from ._rotvec import to_rotvec
 
-__all__ = ["squad", "squad_controls"]
+__all__ = ["squad", "squad_controls", "piecewise_slerp", "body_rates"]
 
 
 def _conj(q: np.ndarray) -> np.ndarray:
@@ -151,3 +156,91 @@ def squad(keys: ArrayLike, t: ArrayLike) -> np.ndarray:
     outer = slerp(q[i], q[i + 1], h)
     inner = slerp(a[i], a[i + 1], h)
     return slerp(outer, inner, 2.0 * h * (1.0 - h))
+
+
+def piecewise_slerp(keys: ArrayLike, t: ArrayLike) -> np.ndarray:
+    r"""Slerp from key :math:`q_i` to :math:`q_{i+1}` for :math:`i \le t \le i+1`: keys at ``t = 0, 1, ..., n-1``.
+
+    The keys are normalised and sign-aligned as in :func:`squad_controls`, so each segment is
+    the short-path :func:`~rotors.quaternion.slerp` of two successive keys, at
+    :math:`h = t - i`. The curve is continuous and passes through every key, but turns at a
+    constant rate about a fixed axis on each segment, so its angular velocity jumps at every
+    inner key (compare :func:`squad`).
+
+    Parameters
+    ----------
+    keys : array_like, shape (n, 4), n >= 2, nonzero
+    t : array_like, shape (...)
+        Parameters in :math:`[0, n-1]`.
+
+    Returns
+    -------
+    ndarray, shape t.shape + (4,)
+        Unit quaternions; at ``t = i`` the aligned key :math:`\pm q_i / |q_i|`.
+
+    Raises
+    ------
+    ValueError
+        If ``keys`` does not have shape (n, 4) with n >= 2, has a zero row, NaN or inf; if
+        ``t`` is not finite or lies outside :math:`[0, n-1]`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import quaternion as qt
+    >>> keys = qt.from_axis_angle([0.0, 0.0, 1.0], [0.0, 1.0, 3.0])
+    >>> np.round(qt.to_axis_angle(qt.piecewise_slerp(keys, [0.5, 1.5]))[1], 12)
+    array([0.5, 2. ])
+    """
+    q = _aligned_keys(keys)
+    tt = _checks.finite(t, "t")
+    last = len(q) - 1
+    if np.any((tt < 0.0) | (tt > last)):
+        raise ValueError(f"t must lie in [0, {last}] (one unit per segment between {last + 1} keys)")
+    i = np.minimum(np.floor(tt).astype(np.intp), last - 1)
+    return slerp(q[i], q[i + 1], tt - i)
+
+
+def body_rates(q: ArrayLike, dt: float) -> np.ndarray:
+    r"""Return the body angular velocity between successive samples, :math:`2\log(q_k^{*}q_{k+1})/\Delta t`.
+
+    The vector part of the result, one row fewer than ``q``: the rotation vector
+    (:func:`~rotors.quaternion.to_rotvec`, so the short way, at most :math:`\pi`) of the step
+    from :math:`q_k` to :math:`q_{k+1}`, measured in the body frame of :math:`q_k`, divided by
+    the time step. It is the exact rate of a constant-rate turn, and the average rate of any
+    other motion over the step (to second order). The samples need not be unit.
+
+    Parameters
+    ----------
+    q : array_like, shape (n, 4), n >= 2, nonzero
+        Samples of a path at equal time steps.
+    dt : float
+        The time step, positive.
+
+    Returns
+    -------
+    ndarray, shape (n - 1, 3)
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not have shape (n, 4) with n >= 2, has a zero row, NaN or inf; if ``dt``
+        is not a positive finite number.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import quaternion as qt
+    >>> q = qt.from_axis_angle([0.0, 0.0, 1.0], [0.0, 0.1, 0.2])
+    >>> np.round(qt.body_rates(q, 0.1), 12) + 0.0
+    array([[0., 0., 1.],
+           [0., 0., 1.]])
+    """
+    arr = _checks.quaternion(q, "q")
+    if arr.ndim != 2 or arr.shape[0] < 2:
+        raise ValueError(f"q must have shape (n, 4) with n >= 2, got shape {arr.shape}")
+    _checks.nonzero_quaternion(arr, "q")
+    step = float(_checks.finite(dt, "dt"))
+    if not step > 0.0:
+        raise ValueError(f"dt must be positive, got {dt!r}")
+    return to_rotvec(_mul(_conj(arr[:-1]), arr[1:])) / step

@@ -2,7 +2,9 @@ r"""The book's figures, drawn from the package's own numbers.
 
 Each function computes what it shows with :mod:`rotors` and returns a
 :class:`matplotlib.figure.Figure` (no global pyplot state), so a chapter draws a figure in one
-line and the tests can call the same function and inspect what it drew.
+line and the tests can call the same function and inspect what it drew. The computations the
+figures draw are public elsewhere: the interpolations and rates in :mod:`rotors.quaternion`,
+the measurements of chapter 10 in :mod:`rotors.compare`.
 """
 
 from __future__ import annotations
@@ -13,14 +15,24 @@ from matplotlib.figure import Figure
 from numpy.typing import ArrayLike
 
 from . import planar
-from ._figures_space import hamilton_cycle, space_split
+from ._figures_choosing import drift_figure, readback_figure
+from ._figures_matrix import double_cover, gimbal_lock, matrix_to_quaternion_error
+from ._figures_motion import (gyro_integration, interpolation_plane, interpolation_speed,
+                              short_path, small_angle_error, squad_rates)
 from ._figures_sandwich import (fourth_dimension_leak, left_right_turn, sandwich_turn,
                                 two_reflections)
+from ._figures_space import hamilton_cycle, space_split
 
+# The figures of each group of chapters live in a private module and are re-exported here
+# under the book's names: only functions that return a Figure.
 __all__ = ["unit_circle", "rotor_product", "wrapped_angle",
            "space_split", "hamilton_cycle",
            "fourth_dimension_leak", "left_right_turn", "sandwich_turn",
-           "two_reflections"]
+           "two_reflections",
+           "double_cover", "matrix_to_quaternion_error", "gimbal_lock",
+           "interpolation_plane", "interpolation_speed", "short_path", "squad_rates",
+           "small_angle_error", "gyro_integration",
+           "readback_figure", "drift_figure"]
 
 _CIRCLE = planar.rotor(np.linspace(0.0, 2.0 * np.pi, 361))
 
@@ -207,24 +219,3 @@ def wrapped_angle(theta: ArrayLike) -> Figure:
     ax.set_title("One steady motion, read back as an angle", fontsize=_FONT + 1)
     ax.legend(loc="upper left", fontsize=_FONT - 1, framealpha=0.9)
     return fig
-
-
-# Figures of Part II, one module per group of chapters (re-exported here under the book's names).
-from ._figures_matrix import double_cover, gimbal_lock, matrix_to_quaternion_error, naive_from_matrix  # noqa: E402
-
-__all__ += ["double_cover", "naive_from_matrix", "matrix_to_quaternion_error", "gimbal_lock"]
-from ._figures_motion import (body_rates, euler_lerp, gyro_integration, interpolation_plane,  # noqa: E402
-                              interpolation_speed, lerp, nlerp, piecewise_slerp, short_path,
-                              small_angle_error, squad_rates)
-
-__all__ += ["lerp", "nlerp", "euler_lerp", "piecewise_slerp", "body_rates", "interpolation_plane",
-            "interpolation_speed", "short_path", "squad_rates", "small_angle_error", "gyro_integration"]
-from ._figures_choosing import (best_times, compose_chain, drift_experiment, drift_figure,  # noqa: E402
-                                gram_schmidt, jacobian_singular_values, largest_steps,
-                                nearest_rotation, operation_count,
-                                orthogonality_error, readback, readback_figure, reference_chain,
-                                repair_errors)
-
-__all__ += ["operation_count", "best_times", "orthogonality_error", "gram_schmidt", "nearest_rotation",
-            "compose_chain", "reference_chain", "drift_experiment", "repair_errors", "readback",
-            "largest_steps", "readback_figure", "drift_figure", "jacobian_singular_values"]

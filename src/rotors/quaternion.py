@@ -406,7 +406,7 @@ def to_axis_angle(q: ArrayLike) -> tuple[FloatArray, FloatArray]:
 
 # The rest of the public API, one idea a module (each re-exported here under the book's name).
 from ._euler import GIMBAL_LOCK_THRESHOLD, GimbalLockWarning, from_euler, to_euler  # noqa: E402
-from ._interpolate import angle_between, exp, log, slerp  # noqa: E402
+from ._interpolate import angle_between, exp, lerp, log, nlerp, slerp  # noqa: E402
 from ._matrix import ORTHONORMAL_TOLERANCE, from_matrix  # noqa: E402
 from ._rotvec import from_rotvec, to_rotvec  # noqa: E402
 
@@ -414,5 +414,6 @@ __all__ += [
     "from_rotvec", "to_rotvec", "from_matrix", "from_euler", "to_euler", "exp", "log", "slerp",
     "angle_between", "GimbalLockWarning", "GIMBAL_LOCK_THRESHOLD", "ORTHONORMAL_TOLERANCE",
 ]
-from ._spline import squad, squad_controls  # noqa: E402  (chapter 8; helper P2)
-__all__ += ["squad", "squad_controls"]
+from ._spline import body_rates, piecewise_slerp, squad, squad_controls  # noqa: E402
+
+__all__ += ["lerp", "nlerp", "squad", "squad_controls", "piecewise_slerp", "body_rates"]
