@@ -72,35 +72,27 @@ What the answers mean:
 
 from __future__ import annotations
 
-import random
 from collections.abc import Iterable
-from functools import reduce
-from math import lcm
 
-import mpmath
 import sympy as sp
 from sympy.algebras.quaternion import Quaternion
-from sympy.core.function import AppliedUndef
 
+# One idea a module: reading the sides (_sides), the numerical step (_sampling), sines and
+# cosines as polynomials (_trig), the relations and their normal form (_relations), roots and
+# absolute values (_radicals). The exact decision that ties them together stays here. (The
+# tests reach _SAMPLES, _numerically_equal, _as_matrix and _differentiated through this module.)
 from ._radicals import Radicals
 from ._relations import Relations as _Relations
 from ._relations import reduce_denominators as _reduce_denominators
 from ._relations import reduced_numerator as _reduced_numerator
+from ._sampling import _MORE_DIGITS, _SAMPLES, _numerically_equal
+from ._sides import _as_matrix, _as_scalar, _differentiated, _unit_components
+from ._trig import expand_trig
+from ._trig import to_sin_cos as _to_sin_cos
 
 __all__ = ["is_identity", "vector", "quaternion"]
 
-_DIGITS = 60  # working precision of the numerical check; differences below 10**-(_DIGITS - 20) pass
-_MORE_DIGITS = 400  # the second look, for identities with heavy cancellation
-_MAX_MULTIPLE = 64  # sin(n phi) for |n| up to this is expanded in sin(phi), cos(phi)
-#: Constructs "equal for all real values" does not cover, or that cannot be evaluated.
-_UNSUPPORTED = (sp.Derivative, sp.Integral, sp.Subs, sp.Sum, sp.Product, sp.Limit, sp.Order,
-                sp.polys.rootoftools.RootOf, sp.RootSum)
-_SAMPLES = 3
 _IMAGINARY = sp.Dummy("i")  # the variable standing for sympy.I (the same in every call, so caches share)
-_MAX_DRAWS = 100  # draws to find _SAMPLES points where the nonnegative expressions are >= 0
-#: Assumptions a symbol may carry: none, or "real". Others (positive, integer, ...) let sympy
-#: simplify while an expression is built, which "for all real values" would not allow.
-_ALLOWED_ASSUMPTIONS = (sp.Symbol("x").assumptions0, sp.Symbol("x", real=True).assumptions0)
 
 
 def vector(name: str) -> sp.Matrix:
@@ -127,64 +119,6 @@ def quaternion(scalar: sp.Expr, vec: sp.Matrix) -> Quaternion:
     """
     x, y, z = list(vec)
     return Quaternion(scalar, x, y, z)
-
-
-def _as_matrix(side: object, name: str) -> sp.Matrix:
-    """Return one side of an identity as a sympy Matrix (a scalar becomes 1x1), or raise ValueError."""
-    if isinstance(side, Quaternion):
-        matrix = sp.Matrix([side.a, side.b, side.c, side.d])
-    elif isinstance(side, sp.MatrixBase):
-        matrix = sp.Matrix(side)
-    else:
-        try:
-            expr = sp.sympify(side, strict=True)
-        except (sp.SympifyError, TypeError) as exc:
-            raise ValueError(f"{name} is not a sympy expression, matrix or quaternion: {side!r}") from exc
-        if not isinstance(expr, sp.Expr):
-            raise ValueError(f"{name} is not a sympy expression, matrix or quaternion: {side!r}")
-        matrix = sp.Matrix([[expr]])
-    for entry in matrix:
-        _check_supported(entry, name)
-    # a float stands for its exact binary value, so that no digit of it is lost to rounding
-    return matrix.xreplace({f: sp.Rational(f) for f in matrix.atoms(sp.Float)})
-
-
-def _check_supported(expr: sp.Expr, name: str) -> None:
-    """Raise ValueError for what "equal for all real values" cannot mean or the checker cannot read."""
-    if not isinstance(expr, sp.Expr):
-        raise ValueError(f"{name} has an entry that is not an expression: {expr!r}")
-    if expr.has(sp.nan, sp.oo, -sp.oo, sp.zoo):
-        raise ValueError(f"{name} contains an undefined or infinite value: {expr}")
-    if expr.has(sp.Piecewise) or expr.atoms(sp.core.relational.Relational, sp.logic.boolalg.BooleanFunction):
-        raise ValueError(f"{name} contains a condition (Piecewise or a relation), which is not supported")
-    unsupported = expr.atoms(*_UNSUPPORTED)
-    if unsupported:
-        raise ValueError(f"{name} contains {sorted(type(e).__name__ for e in unsupported)}: evaluate it first (doit())")
-    unknown = expr.atoms(AppliedUndef)
-    if unknown:
-        raise ValueError(f"{name} contains undefined functions {sorted(map(str, unknown))}")
-    for sym in expr.free_symbols:
-        if sym.assumptions0 not in _ALLOWED_ASSUMPTIONS:
-            raise ValueError(f"symbol {sym} carries assumptions beyond 'real'; declare it real=True only")
-
-
-def _unit_components(vectors: Iterable[object]) -> list[tuple[sp.Symbol, ...]]:
-    """Return the symbols of each unit vector (a column matrix or a Quaternion of distinct symbols)."""
-    result = []
-    for vec in vectors:
-        if isinstance(vec, Quaternion):
-            entries = (vec.a, vec.b, vec.c, vec.d)
-        elif isinstance(vec, sp.MatrixBase):
-            entries = tuple(vec)
-        else:
-            entries = ()
-        if len(entries) < 2 or not all(isinstance(e, sp.Symbol) for e in entries) or len(set(entries)) != len(entries):
-            raise ValueError(f"unit vectors must be sympy matrices or quaternions of distinct symbols (3-component vectors, say), got {vec!r}")
-        result.append(entries)
-    seen = [s for comps in result for s in comps]
-    if len(seen) != len(set(seen)):
-        raise ValueError("a symbol appears in more than one unit vector")
-    return result
 
 
 def is_identity(
@@ -314,50 +248,6 @@ def is_identity(
     return False
 
 
-def _as_scalar(item: object, name: str) -> sp.Expr:
-    """One entry of ``nonnegative`` or ``constraints`` as an expression (``Eq(a, b)`` as ``a - b``)."""
-    if isinstance(item, sp.Equality) and name == "constraints":
-        item = item.lhs - item.rhs
-    matrix = _as_matrix(item, name)
-    if matrix.shape != (1, 1):
-        raise ValueError(f"each entry of {name} must be a scalar expression, got {item!r}")
-    return matrix[0, 0]
-
-
-def _differentiated(side: object, fixed: set[sp.Symbol] = frozenset()) -> object:
-    r"""``side`` with every ``Derivative`` evaluated; a derivative of a Quaternion or Matrix entry by entry.
-
-    Derivatives are taken before any constraint is used, so one with respect to a symbol in
-    ``fixed`` (a unit vector's component, a symbol of a constraint) is refused: on the sphere
-    :math:`\mathbf{k}\cdot\mathbf{k}` and 1 are equal, their derivatives by :math:`k_x` are not.
-    """
-
-    def evaluate(derivative: sp.Derivative) -> object:
-        for variable in derivative.variables:
-            if not isinstance(variable, sp.Symbol) or variable in fixed:
-                raise ValueError(
-                    f"differentiate: a derivative with respect to {variable} is not determined by the "
-                    "values the constraints allow; differentiate with respect to a free symbol"
-                )
-        inner = derivative.expr
-        if isinstance(inner, Quaternion):
-            parts = (inner.a, inner.b, inner.c, inner.d)
-            return Quaternion(*(sp.Derivative(c, *derivative.variable_count).doit() for c in parts))
-        if isinstance(inner, sp.MatrixBase):
-            return inner.applyfunc(lambda c: sp.Derivative(c, *derivative.variable_count).doit())
-        return derivative.doit()
-
-    if isinstance(side, sp.Derivative) and isinstance(side.expr, (Quaternion, sp.MatrixBase)):
-        return evaluate(side)
-    if isinstance(side, Quaternion):
-        return Quaternion(*(_differentiated(c, fixed) for c in (side.a, side.b, side.c, side.d)))
-    if isinstance(side, sp.MatrixBase):
-        return side.applyfunc(lambda c: _differentiated(c, fixed))
-    if isinstance(side, sp.Basic):
-        return side.replace(lambda e: isinstance(e, sp.Derivative), evaluate)
-    return side
-
-
 def _check_defined(
     side: sp.Matrix,
     units: list[tuple[sp.Symbol, ...]],
@@ -405,26 +295,6 @@ def _algebraically_zero_all(
 # --- step 1: exact decision ------------------------------------------------------------------
 
 
-def _to_sin_cos(expr: sp.Expr) -> sp.Expr:
-    """Rewrite tan, cot, sec, csc with sin and cos, hyperbolic functions and exp(a + ib) with exp and sin, cos."""
-    present = {type(f) for f in expr.atoms(sp.Function)}
-    if not present & {sp.tan, sp.cot, sp.sec, sp.csc, sp.sinh, sp.cosh, sp.tanh, sp.exp}:
-        return expr  # nothing to rewrite (a walk over a large matrix entry costs)
-    expr = expr.replace(sp.tan, lambda x: sp.sin(x) / sp.cos(x))
-    expr = expr.replace(sp.cot, lambda x: sp.cos(x) / sp.sin(x))
-    expr = expr.replace(sp.sec, lambda x: 1 / sp.cos(x))
-    expr = expr.replace(sp.csc, lambda x: 1 / sp.sin(x))
-    expr = expr.replace(sp.sinh, lambda x: (sp.exp(x) - sp.exp(-x)) / 2)
-    expr = expr.replace(sp.cosh, lambda x: (sp.exp(x) + sp.exp(-x)) / 2)
-    expr = expr.replace(sp.tanh, lambda x: (sp.exp(x) - sp.exp(-x)) / (sp.exp(x) + sp.exp(-x)))
-
-    def euler(arg: sp.Expr) -> sp.Expr:
-        re, im = sp.expand(arg).as_real_imag()
-        return sp.exp(re) * (sp.cos(im) + sp.I * sp.sin(im))
-
-    return expr.replace(sp.exp, euler)
-
-
 def _reduce_radicands(expr: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.Expr:
     """Reduce the base of every fractional power modulo the unit-length relations.
 
@@ -445,28 +315,6 @@ def _reduce_radicands(expr: sp.Expr, units: list[tuple[sp.Symbol, ...]]) -> sp.E
         return power
 
     return expr.replace(lambda e: isinstance(e, sp.Pow), reduce_base)
-
-
-def _linear_part(arg: sp.Expr, angles: set[sp.Symbol]) -> tuple[dict[sp.Expr, sp.Rational], sp.Expr] | None:
-    """Return ``({monomial: rational coefficient}, constant)`` if ``arg`` is a polynomial in the angles, else None.
-
-    The argument must be a sum of terms, each literally a rational times a product of powers of
-    angle symbols (``t*Omega``, ``a**2``), or free of symbols: the coefficients are read, never
-    simplified, so the expansion uses exactly these numbers. Each monomial is a base angle of
-    its own, so ``sin((1 - t)*Omega)`` is expanded in ``Omega`` and ``t*Omega``.
-    """
-    coeffs: dict[sp.Expr, sp.Rational] = {}
-    constant = sp.Integer(0)
-    for term in sp.Add.make_args(sp.expand(arg)):
-        if not term.free_symbols:
-            constant += term
-            continue
-        c, monomial = term.as_coeff_Mul()
-        factors = [f.as_base_exp() for f in sp.Mul.make_args(monomial)]
-        if not (c.is_Rational and all(b in angles and e.is_Integer and e > 0 for b, e in factors)):
-            return None
-        coeffs[monomial] = coeffs.get(monomial, sp.Integer(0)) + c
-    return coeffs, constant
 
 
 def _algebraically_zero(
@@ -498,69 +346,9 @@ def _normal_form(
     whole = _to_sin_cos(_reduce_radicands(sp.Tuple(sp.sympify(diff), *nonnegative, *constraints), units))
     unit_symbols = {s for comps in units for s in comps}
     angles = whole.free_symbols - unit_symbols
-    trig = whole.atoms(sp.sin, sp.cos)
     real = set(whole.free_symbols)  # the caller's symbols are real
-
-    # base angles: each monomial m of an argument (Omega, t*Omega, ...) is m = L * phi with L
-    # the lcm of the denominators of m's coefficients, so that every argument is an integer
-    # combination of base angles plus a constant
-    linear = {f: _linear_part(f.args[0], angles) for f in trig}
-    denominators: dict[sp.Expr, list[int]] = {}
-    for part in linear.values():
-        for sym, c in (part[0] if part else {}).items():
-            denominators.setdefault(sym, []).append(int(c.q))
-    base = {sym: sp.Dummy(f"{sym}_base", real=True) for sym in denominators}
-    scale = {sym: reduce(lcm, dens, 1) for sym, dens in denominators.items()}
-    # an argument that is not linear (sin(a*b), ...), or a multiple beyond _MAX_MULTIPLE, is an
-    # angle of its own: still sound, only its relation to other angles is not used
-    opaque: dict[sp.Expr, sp.Symbol] = {}
-
     relations = _Relations()
-    cos_sin: dict[sp.Expr, tuple[sp.Symbol, sp.Symbol]] = {}
-
-    def pair(angle: sp.Expr, is_real: bool = True) -> tuple[sp.Symbol, sp.Symbol]:
-        """The variables (C, S) standing for cos and sin of ``angle``, with C^2 + S^2 = 1."""
-        if angle not in cos_sin:
-            c, s = sp.Dummy("C"), sp.Dummy("S")  # pragma: no mutate -- names label dummies only
-            relations.add(c, (s,), c**2 + s**2 - 1)
-            cos_sin[angle] = (c, s)
-            if is_real:
-                real.update((c, s))
-        return cos_sin[angle]
-
-    def multiples(f: sp.Expr) -> tuple[list[tuple[int, sp.Symbol]], sp.Expr]:
-        """The argument of ``f`` as [(n, base angle), ...] and a constant."""
-        part = linear[f]
-        if part is not None:
-            terms = [(int(c * scale[sym]), base[sym]) for sym, c in part[0].items() if c != 0]
-            if all(abs(n) <= _MAX_MULTIPLE for n, _ in terms):
-                return terms, part[1]
-        angle = opaque.setdefault(f.args[0], sp.Dummy("angle"))
-        return [(1, angle)], sp.Integer(0)
-
-    def expand(f: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
-        """cos and sin of the argument of ``f`` as polynomials in the (C, S) pairs.
-
-        Multiples go through Chebyshev polynomials, cos(n phi) = T_n(C) and
-        sin(n phi) = S U_{n-1}(C), and sums through the angle-sum formulas, so even large
-        multiples stay small (sympy's expand_trig does not).
-        """
-        terms, constant = multiples(f)
-        cos_total, sin_total = sp.Integer(1), sp.Integer(0)
-        for n, phi in terms:
-            c, s = pair(phi, bool(phi in base.values() or f.args[0].is_extended_real))
-            m = abs(n)
-            cos_n = sp.chebyshevt_poly(m, c)
-            sin_n = s * sp.chebyshevu_poly(m - 1, c) * (1 if n > 0 else -1)
-            cos_total, sin_total = cos_total * cos_n - sin_total * sin_n, sin_total * cos_n + cos_total * sin_n
-        if constant != 0:
-            cos_c, sin_c = sp.cos(constant), sp.sin(constant)
-            if cos_c.atoms(sp.cos, sp.sin) or sin_c.atoms(sp.cos, sp.sin):
-                cos_c, sin_c = pair(constant, bool(constant.is_extended_real))  # sin(1): an unknown
-            cos_total, sin_total = cos_total * cos_c - sin_total * sin_c, sin_total * cos_c + cos_total * sin_c
-        return cos_total, sin_total
-
-    whole = whole.xreplace({f: expand(f)[0 if f.func is sp.cos else 1] for f in trig})
+    whole = expand_trig(whole, angles, relations, real)
 
     imaginary = _IMAGINARY
     relations.add(imaginary, (), imaginary**2 + 1)
@@ -609,61 +397,3 @@ def _constant_is_zero(value: sp.Expr) -> bool:
     """Decide whether a number such as ``sqrt(3)/2 - cos(pi/6)`` is zero; undecidable counts as nonzero."""
     value = sp.simplify(value)
     return bool(value.is_zero)
-
-
-# --- step 2: numerical evaluation ------------------------------------------------------------
-
-
-def _numerically_equal(
-    pairs: list[tuple[sp.Expr, sp.Expr]],
-    units: list[tuple[sp.Symbol, ...]],
-    digits: int = _DIGITS,
-    nonnegative: Iterable[sp.Expr] = (),
-) -> bool:
-    """Compare both sides at random real points (unit vectors on the sphere), to ``digits - 20`` digits.
-
-    With ``nonnegative`` expressions, points where one of them is negative (or not real) are
-    skipped, up to ``_MAX_DRAWS`` draws: the identity is claimed only where they are ``>= 0``.
-    """
-    conditions = list(nonnegative)
-    unit_symbols = [s for comps in units for s in comps]
-    free = set().union(*(a.free_symbols | b.free_symbols for a, b in pairs), *(c.free_symbols for c in conditions))
-    plain = sorted(free - set(unit_symbols), key=str)
-    symbols = plain + unit_symbols
-    rng = random.Random(20180126)
-    flat = [side for pair in pairs for side in pair] + conditions
-    with mpmath.workdps(digits):
-        tolerance = mpmath.mpf(10) ** (20 - digits)
-        try:
-            func = sp.lambdify(symbols, flat, modules="mpmath", cse=True)  # pragma: no mutate -- cse only saves time
-        except Exception as exc:  # a construct that has no numerical meaning to mpmath
-            raise ValueError(f"the identity cannot be evaluated numerically: {exc}") from exc
-        accepted = 0
-        for _ in range(_MAX_DRAWS if conditions else _SAMPLES):
-            if accepted == _SAMPLES:
-                break
-            values = {s: mpmath.mpf(rng.uniform(-2.0, 2.0)) for s in plain}
-            for comps in units:
-                raw = [mpmath.mpf(rng.gauss(0.0, 1.0)) for _ in comps]  # pragma: no mutate -- any spread: normalised next
-                length = mpmath.sqrt(sum(x * x for x in raw))
-                values.update({s: x / length for s, x in zip(comps, raw)})
-            try:
-                results = func(*(values[s] for s in symbols))
-            except (ZeroDivisionError, ValueError):
-                continue  # a pole of either side: this point says nothing
-            except (NameError, TypeError, AttributeError) as exc:
-                raise ValueError(f"the identity cannot be evaluated numerically: {exc}") from exc
-            if conditions:
-                checks, results = results[len(results) - len(conditions):], results[: len(results) - len(conditions)]
-                if any(isinstance(c, mpmath.mpc) and c.imag != 0 or mpmath.re(c) < 0 for c in checks):
-                    continue  # outside the region the caller assumes
-            accepted += 1
-            for a, b in zip(results[::2], results[1::2]):
-                if abs(a - b) > tolerance * (1 + max(abs(a), abs(b))):
-                    return False
-    if conditions and not accepted:
-        raise ValueError(
-            f"nonnegative: no point in {_MAX_DRAWS} draws makes every expression >= 0; "
-            "an assumption that (almost) nothing satisfies would make any identity true"
-        )
-    return True
