@@ -252,7 +252,7 @@ def nearest_rotation(R: ArrayLike) -> np.ndarray:
 
 
 # --------------------------------------------------------------------------------------------
-# Long chains, one product at a time
+# The experiments: long chains of products, and what each repair does
 
 
 def _matrix_angle(A: np.ndarray, B: np.ndarray) -> np.ndarray:
