@@ -24,6 +24,11 @@ execute:
   stderr_output: error       # anything a cell writes to stderr (warnings) fails the build
   run_in_temp: false
 
+# The bibliography (chapters/bibliography.md): Jupyter Book loads sphinxcontrib-bibtex when
+# this key is present; the path is relative to the book's root.
+bibtex_bibfiles:
+  - chapters/references.bib
+
 parse:
   myst_enable_extensions:
     - amsmath

@@ -19,4 +19,7 @@ parts:
       - file: chapters/10_choosing
   - caption: "Appendices"
     chapters:
+      - file: chapters/conventions
+      - file: chapters/glossary
+      - file: chapters/bibliography
       - file: chapters/api
