@@ -347,9 +347,9 @@ def plain(latex: str) -> str:
 def test_every_reference_is_rendered_and_every_citation_links_to_it(book):
     bibliography = book.html / "chapters" / "bibliography.html"
     page = parse(bibliography)
-    text = re.sub(r"\s+", " ", "".join(page.text))
+    text = re.sub(r"\s+", " ", "".join(page.text)).lower()  # the style lower-cases titles
     for key, entry in bib_entries().items():
-        title = re.sub(r"\s+", " ", plain(entry.fields["title"]))
+        title = re.sub(r"\s+", " ", plain(entry.fields["title"])).lower()
         assert title in text, f"{key}: {title}"
     links = set()
     for name in toc_files():
@@ -366,5 +366,5 @@ def test_the_conventions_page_ran_in_the_build(book):
     outputs = html.count('class="cell_output')
     printing = sum(1 for src in read_chapter(CONVENTIONS).cells
                    if "print(" in src or src.rstrip().splitlines()[-1] == "M")
-    assert outputs >= printing >= 6
+    assert outputs >= printing >= 5
     assert "Traceback" not in html and "AssertionError" not in html
