@@ -7,11 +7,11 @@ import re
 import pytest
 
 import rotors
-from rotors import planar, plotting, quaternion, rodrigues, symbolic
+from rotors import animations, planar, plotting, quaternion, rodrigues, symbolic
 
 from .conftest import ROOT, toc_files
 
-MODULES = [planar, rodrigues, quaternion, symbolic, plotting]
+MODULES = [planar, rodrigues, quaternion, symbolic, plotting, animations]
 
 
 def test_the_appendix_is_in_the_toc_and_not_a_numbered_chapter():

@@ -6,7 +6,8 @@ Modules, one idea each, in the order the book introduces them:
 - :mod:`rotors.rodrigues`: axis-angle rotation of 3-vectors by Rodrigues' formula (chapter 2);
 - :mod:`rotors.quaternion`: Hamilton quaternions as (..., 4) arrays, scalar first (chapters 3-5);
 - :mod:`rotors.symbolic`: :func:`~rotors.symbolic.is_identity`, the checker behind every theorem;
-- :mod:`rotors.plotting`: the book's figures.
+- :mod:`rotors.plotting`: the book's figures;
+- :mod:`rotors.animations`: the book's animations, played in the page without a kernel.
 
 :class:`GimbalLockWarning` is the warning of :func:`rotors.quaternion.to_euler` at gimbal lock.
 
@@ -21,5 +22,5 @@ rotations v' = q v q^-1, right-handed axes, radians.
 from . import planar, quaternion, rodrigues
 from ._euler import GimbalLockWarning
 
-__all__ = ["planar", "rodrigues", "quaternion", "GimbalLockWarning"]
+__all__ = ["planar", "rodrigues", "quaternion", "animations", "GimbalLockWarning"]
 __version__ = "0.1.0"
