@@ -1,0 +1,314 @@
+"""The book's animations: what each frame shows is the mathematics, and the page plays offline.
+
+Frame data are checked against independent formulas (and scipy for the 3D rotations); what
+is drawn at a frame is read back from the figure after ``draw_frame``; the HTML is checked
+for its controls, its frames, its alt text and the absence of anything remote. The built-book
+test checks each chapter page that shows an animation, and the weight of the largest page.
+"""
+
+from __future__ import annotations
+
+import ast
+import base64
+import io
+import re
+from pathlib import Path
+
+import jupytext
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+from PIL import Image
+from scipy.spatial.transform import Rotation
+
+from rotors import animations, planar, quaternion, rodrigues
+
+from .conftest import chapter_sources
+
+N = 6  # frames in the unit tests: enough to check, quick to render
+CHAPTERS_WITH_ANIMATIONS = {"01_plane", "02_space", "04_sides", "05_sandwich", "06_matrix",
+                            "07_conversions", "08_interpolation"}
+Q0 = quaternion.from_euler("ZYX", [0.3, -0.2, 0.4])
+Q1 = quaternion.from_euler("ZYX", [2.2, 0.6, -0.9])
+
+
+def gid_line(movie, gid):
+    found = [line for ax in movie.figure.axes for line in ax.get_lines() if line.get_gid() == gid]
+    assert len(found) == 1, gid
+    return found[0]
+
+
+def tip(line):
+    """The last point of a 2D or 3D line, as drawn."""
+    if hasattr(line, "get_data_3d"):
+        return np.array([c[-1] for c in line.get_data_3d()])
+    return np.array([c[-1] for c in line.get_data()])
+
+
+@pytest.fixture(scope="module")
+def movies():
+    return {
+        "unit_circle_rotor": animations.unit_circle_rotor(np.pi / 6, frames=N),
+        "rodrigues_sweep": animations.rodrigues_sweep([1.0, 0.3, 1.5], [0.0, 0.0, 2.0], frames=N),
+        "left_product_leak": animations.left_product_leak([0.6, 0.0, 0.8], [0.0, 0.0, 1.0], frames=N),
+        "sandwich_double_angle": animations.sandwich_double_angle([0.6, 0.2, 0.8], [0.0, 1.0, 1.0],
+                                                                  frames=N),
+        "double_cover": animations.double_cover([2.0, 3.0, 6.0], frames=8),
+        "gimbal_lock": animations.gimbal_lock("ZYX", 0.5, 0.2, (np.pi / 2, np.pi / 3), frames=N),
+        "interpolation_race": animations.interpolation_race(Q0, Q1, frames=N + 1),
+    }
+
+
+def test_every_public_animation_is_tested(movies):
+    assert set(movies) == set(animations.__all__) - {"Animation"}
+
+
+# --- the mathematics of the frames ----------------------------------------------------------
+
+
+def test_unit_circle_rotor_frames_are_the_rotor_of_theta(movies):
+    movie = movies["unit_circle_rotor"]
+    theta = movie.data["theta"]
+    assert_allclose(theta, 2 * np.pi * np.arange(N) / N)
+    assert_allclose(movie.data["q"], np.exp(1j * theta), atol=1e-15)
+    assert_allclose(movie.data["z"], np.exp(1j * (np.pi / 6 + theta)), atol=1e-15)
+    assert_allclose(movie.data["z"], planar.rotate(planar.rotor(np.pi / 6), theta))
+    for k in (1, 4):
+        movie.draw_frame(k)
+        assert_allclose(tip(gid_line(movie, "pq")), [np.cos(np.pi / 6 + theta[k]), np.sin(np.pi / 6 + theta[k])],
+                        atol=1e-15)
+        assert_allclose(tip(gid_line(movie, "q")), [np.cos(theta[k]), np.sin(theta[k])], atol=1e-15)
+
+
+def test_rodrigues_sweep_is_the_rotation_about_the_axis(movies):
+    movie = movies["rodrigues_sweep"]
+    v, theta = np.array([1.0, 0.3, 1.5]), movie.data["theta"]
+    expected = Rotation.from_rotvec(np.outer(theta, [0.0, 0.0, 1.0])).apply(v)
+    assert_allclose(movie.data["rotated"], expected, atol=1e-15)
+    assert_allclose(movie.data["rotated"], rodrigues.rotate(v, [0, 0, 1.0], theta))
+    assert_allclose(movie.data["rotated"] - movie.data["rotated_perp"], np.tile([0.0, 0.0, 1.5], (N, 1)),
+                    atol=1e-15)  # the axial part stays
+    for k in (2, 5):
+        movie.draw_frame(k)
+        assert_allclose(tip(gid_line(movie, "rotated")), expected[k], atol=1e-15)
+        assert_allclose(tip(gid_line(movie, "swept")), expected[k], atol=1e-15)
+
+
+def test_left_product_leaks_the_parallel_part_into_the_real_part(movies):
+    movie = movies["left_product_leak"]
+    theta = movie.data["theta"]
+    k_dot_v = 0.8
+    assert_allclose(movie.data["real"], -np.sin(theta) * k_dot_v, atol=1e-15)
+    assert_allclose(movie.data["length3"], np.sqrt(1.0 - (np.sin(theta) * k_dot_v) ** 2), atol=1e-15)
+    assert_allclose(movie.data["length4"], 1.0, atol=1e-15)
+    movie.draw_frame(1)
+    x, y = gid_line(movie, "markers").get_data()
+    assert_allclose(x, np.degrees(theta[1]))
+    assert_allclose(y, [movie.data["real"][1], movie.data["length3"][1], 1.0], atol=1e-15)
+
+
+def test_sandwich_turns_by_twice_the_angle(movies):
+    movie = movies["sandwich_double_angle"]
+    v, k = np.array([0.6, 0.2, 0.8]), np.array([0.0, 1.0, 1.0]) / np.sqrt(2.0)
+    theta = movie.data["theta"]
+    assert_allclose(theta, np.pi * np.arange(N) / N)
+    sandwich = movie.data["sandwich"]
+    assert_allclose(sandwich[:, 0], 0.0, atol=1e-15)
+    assert_allclose(sandwich[:, 1:], Rotation.from_rotvec(np.outer(2 * theta, k)).apply(v), atol=1e-15)
+    left = movie.data["left"]
+    assert_allclose(left[:, 0], -np.sin(theta) * (k @ v), atol=1e-15)
+    e1, e2 = movie.data["plane"]
+    for k_frame in (1, 4):
+        movie.draw_frame(k_frame)
+        x, y = tip(gid_line(movie, "sandwich"))
+        assert_allclose(np.arctan2(y, x) % (2 * np.pi), 2 * theta[k_frame], atol=1e-12)
+        x, y = tip(gid_line(movie, "left"))
+        assert_allclose(np.arctan2(y, x), theta[k_frame], atol=1e-12)
+
+
+def test_double_cover_returns_only_after_two_turns(movies):
+    movie = movies["double_cover"]
+    t, q, k = movie.data["t"], movie.data["q"], np.array([2.0, 3.0, 6.0]) / 7.0
+    assert_allclose(t, 4 * np.pi * np.arange(8) / 8)
+    assert_allclose(q, np.column_stack([np.cos(t / 2), np.outer(np.sin(t / 2), k)]), atol=1e-15)
+    assert_allclose(q[4], [-1.0, 0.0, 0.0, 0.0], atol=1e-15)  # t = 2 pi
+    assert_allclose(movie.data["matrix"], Rotation.from_rotvec(np.outer(t, k)).as_matrix(), atol=1e-15)
+    assert_allclose(movie.data["matrix"][4], np.eye(3), atol=1e-15)
+    movie.draw_frame(3)
+    assert_allclose(tip(gid_line(movie, "body x")), movie.data["matrix"][3][:, 0], atol=1e-15)
+    assert_allclose(gid_line(movie, "components").get_data()[1], q[3], atol=1e-15)
+
+
+def test_gimbal_lock_two_angles_do_the_same_at_ninety_degrees(movies):
+    movie = movies["gimbal_lock"]
+    lam = movie.data["lam"]
+    for p, beta in enumerate((np.pi / 2, np.pi / 3)):
+        angles = np.column_stack([0.5 + lam, np.full(N, beta), np.full(N, 0.2)])
+        assert_allclose(movie.data["first_moves"][p], Rotation.from_euler("ZYX", angles).as_matrix(),
+                        atol=1e-15)
+        angles = np.column_stack([np.full(N, 0.5), np.full(N, beta), 0.2 - lam])
+        assert_allclose(movie.data["third_moves"][p], Rotation.from_euler("ZYX", angles).as_matrix(),
+                        atol=1e-15)
+    assert movie.data["gap"][0].max() < 1e-14
+    assert movie.data["gap"][1][1:].min() > 0.1
+    movie.draw_frame(2)
+    for p, ax in enumerate(movie.figure.axes):
+        lines = {line.get_gid(): line for line in ax.get_lines()}
+        assert_allclose(tip(lines["first z"]), movie.data["first_moves"][p, 2][:, 2], atol=1e-15)
+        assert_allclose(tip(lines["third x"]), movie.data["third_moves"][p, 2][:, 0], atol=1e-15)
+
+
+def test_interpolation_race_slerp_at_constant_speed_nlerp_not(movies):
+    movie = movies["interpolation_race"]
+    t, turned = movie.data["t"], movie.data["turned"]
+    total = quaternion.angle_between(Q0, Q1)
+    assert_allclose(turned[2], t * total, atol=1e-13)  # slerp: constant speed
+    assert_allclose(turned[0], turned[1], atol=1e-13)  # lerp and nlerp: the same rotations
+    middle = (t > 0) & (t < 0.5)
+    assert np.all(turned[1][middle] < turned[2][middle] - 1e-3)  # nlerp lags in the first half
+    chord = (1 - t)[:, None] * Q0 + t[:, None] * Q1
+    assert_allclose(movie.data["lerp"], chord, atol=1e-15)
+    assert_allclose(movie.data["nlerp"], chord / np.linalg.norm(chord, axis=1)[:, None], atol=1e-15)
+    movie.draw_frame(2)
+    plane = movie.data["plane"]
+    assert_allclose(gid_line(movie, "slerp").get_xydata()[0], plane @ movie.data["slerp"][2], atol=1e-15)
+
+
+# --- the HTML ----------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", sorted(set(animations.__all__) - {"Animation"}))
+def test_html_plays_offline_with_controls_frames_and_alt_text(movies, name):
+    movie = movies[name]
+    html = movie.html
+    assert movie._repr_html_() is html
+    frames = re.findall(r'frames\[(\d+)\] = "data:image/png;base64,', html)
+    assert [int(i) for i in frames] == list(range(movie.frames))
+    assert f"new Array({movie.frames})" in html
+    for control in ("Play", "Pause", "Play backwards", "Previous frame", "Next frame", "First frame",
+                    "Last frame"):
+        assert f'aria-label="{control}"' in html
+    assert 'type="range"' in html and 'class="anim-slider"' in html
+    assert 'value="loop"' in html and re.search(r'value="loop" id="[^"]+"\s+checked', html)
+    assert html.count("<svg ") == 9  # the buttons' icons, inline
+    assert not re.search(r"https?://|<link|@import|<i class=", html), "something remote"
+    alt = re.search(r'<img alt="([^"]+)" id="_anim_img', html)
+    assert alt and len(alt.group(1)) > 60
+
+
+@pytest.mark.parametrize("name", sorted(set(animations.__all__) - {"Animation"}))
+def test_frames_are_small_opaque_and_light(movies, name):
+    movie = movies[name]
+    png = movie._repr_png_()
+    image = Image.open(io.BytesIO(png))
+    width, height = image.size
+    assert width <= 6.4 * animations.DPI and height <= 4.0 * animations.DPI
+    rgba = np.asarray(image.convert("RGBA"))
+    assert rgba[..., 3].min() == 255, "an opaque face, so that it reads on the dark theme"
+    corner = rgba[2, 2, :3].astype(float)
+    assert corner.min() > 240
+    first = re.search(r'frames\[0\] = "data:image/png;base64,([^"]*)"', movie.html).group(1)
+    assert Image.open(io.BytesIO(base64.b64decode(first.replace("\\\n", "")))).size == (width, height)
+
+
+def test_consecutive_frames_differ(movies):
+    html = movies["unit_circle_rotor"].html
+    frames = re.findall(r'data:image/png;base64,([^"]*)"', html)
+    assert len(set(frames)) == len(frames)
+
+
+@pytest.mark.parametrize("bad", [1, 121, 2.5, True, "10"])
+def test_frames_out_of_range_are_refused(bad):
+    with pytest.raises(ValueError, match="frames"):
+        animations.unit_circle_rotor(frames=bad)
+
+
+def test_bad_input_is_refused_with_a_reason():
+    with pytest.raises(ValueError, match="along the axis"):
+        animations.sandwich_double_angle([0.0, 0.0, 2.0], [0.0, 0.0, 1.0], frames=2)
+    with pytest.raises(ValueError, match="unit"):
+        animations.interpolation_race([2.0, 0, 0, 0], Q1, frames=2)
+    with pytest.raises(ValueError, match="parallel"):
+        animations.interpolation_race(Q0, -Q0, frames=2)
+    with pytest.raises(ValueError, match="axis"):
+        animations.rodrigues_sweep([1.0, 0.0, 0.0], [0.0, 0.0, 0.0], frames=2)
+    with pytest.raises(ValueError, match="one 3-vector"):
+        animations.left_product_leak([[1.0, 0.0, 0.0]] * 2, [0.0, 0.0, 1.0], frames=2)
+    with pytest.raises(ValueError, match="pitches"):
+        animations.gimbal_lock(pitches=(1.0,), frames=2)
+
+
+def test_inputs_are_not_modified():
+    v, axis = np.array([1.0, 0.3, 1.5]), np.array([0.0, 0.0, 2.0])
+    before = v.copy(), axis.copy()
+    animations.rodrigues_sweep(v, axis, frames=2)
+    assert np.array_equal(v, before[0]) and np.array_equal(axis, before[1])
+
+
+# --- the chapters ------------------------------------------------------------------------------
+
+
+def animation_calls(path: Path) -> list[tuple[ast.Module, str]]:
+    found = []
+    for cell in jupytext.read(path).cells:
+        if cell.cell_type != "code" or "animations." not in cell.source:
+            continue
+        found.append((ast.parse(cell.source), cell.source))
+    return found
+
+
+@pytest.mark.parametrize("path", chapter_sources(), ids=[p.stem for p in chapter_sources()])
+def test_an_animation_cell_is_one_call_after_a_paragraph_that_describes_it(path):
+    """An animation cell is a single call of a rotors.animations function; the markdown just
+    before it says what it shows (for every reader, and for screen readers in words)."""
+    cells = jupytext.read(path).cells
+    count = 0
+    for i, cell in enumerate(cells):
+        if cell.cell_type != "code" or "animations." not in cell.source:
+            continue
+        tree = ast.parse(cell.source)
+        call = tree.body[0].value if len(tree.body) == 1 and isinstance(tree.body[0], ast.Expr) else None
+        assert (isinstance(call, ast.Call) and isinstance(call.func, ast.Attribute)
+                and isinstance(call.func.value, ast.Name) and call.func.value.id == "animations"
+                and call.func.attr in animations.__all__), f"not one animations call: {cell.source}"
+        before = cells[i - 1]
+        assert before.cell_type == "markdown" and "animation" in before.source.lower()
+        assert "screen reader" in " ".join(before.source.split())
+        count += 1
+    assert count == (1 if path.stem in CHAPTERS_WITH_ANIMATIONS else 0)
+
+
+# --- the built book -----------------------------------------------------------------------------
+
+
+def page_weight(html_path: Path, root: Path) -> int:
+    """Bytes of a page and of every local file it references (scripts, styles, images)."""
+    text = html_path.read_text(encoding="utf-8")
+    total = len(text.encode("utf-8"))
+    seen = set()
+    for ref in re.findall(r'(?:src|href)="([^"#?]+)', text):
+        if re.match(r"[a-z]+:", ref):
+            continue
+        target = (html_path.parent / ref).resolve()
+        if target.is_file() and target.suffix != ".html" and target not in seen and root in target.parents:
+            seen.add(target)
+            total += target.stat().st_size
+    return total
+
+
+@pytest.mark.book
+def test_built_pages_play_their_animation_and_stay_light(book):
+    assert book.returncode == 0, book.log[-3000:]
+    for stem in sorted(CHAPTERS_WITH_ANIMATIONS):
+        html = (book.html / "chapters" / f"{stem}.html").read_text(encoding="utf-8")
+        assert html.count('<div class="animation">') == 1, stem
+        assert re.search(r'<img alt="[^"]{60,}" id="_anim_img', html), stem
+        assert "font-awesome" not in html and "maxcdn" not in html, stem
+        block = html[html.index('<div class="animation">') - 3000:]
+        block = block[: block.index("</script>", block.index("anim_loop_select")) + 9]
+        assert not re.search(r"https?://", block), stem
+    pages = sorted(book.html.rglob("*.html"))
+    weights = {p.relative_to(book.html).as_posix(): page_weight(p, book.html.resolve()) for p in pages}
+    largest = max(weights, key=weights.get)
+    print(f"\nlargest page with its assets: {largest}, {weights[largest] / 1e6:.2f} MB")
+    assert weights[largest] < 5e6, (largest, weights[largest])
