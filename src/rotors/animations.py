@@ -10,14 +10,16 @@ which keeps the numbers of every frame for the tests.
 The HTML is made offline: matplotlib's template links a remote icon font for its buttons;
 that link is removed and the icons are drawn as inline SVG, so nothing is loaded from the
 network. The image carries ``alt`` text, and a still frame is offered as PNG for outputs that
-cannot play (PDF). Frames are drawn at 72 dpi on an opaque light face, so that a page stays
-light and the figure reads on the dark theme too.
+cannot play (PDF). Frames are drawn at 72 dpi on an opaque light face and stored as PNG of
+64 colours (one palette for all frames), so that a page stays light and the figure reads on
+the dark theme too.
 """
 
 from __future__ import annotations
 
 import base64
 import html as _html
+import io
 import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -31,6 +33,7 @@ from matplotlib.backend_bases import FigureCanvasBase
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from numpy.typing import ArrayLike
+from PIL import Image
 
 from . import _checks, planar, quaternion, rodrigues
 from .plotting import _complex_plane
@@ -40,6 +43,8 @@ __all__ = ["Animation", "unit_circle_rotor", "rodrigues_sweep", "left_product_le
 
 #: Frames are rendered at this resolution (pixels per inch of the figure size).
 DPI = 72
+#: Each frame is stored as a PNG of this many colours, one palette for all frames (no flicker).
+COLOURS = 64
 #: Largest embedded animation, in MB of base64 text (matplotlib's ``animation.embed_limit``).
 EMBED_LIMIT_MB = 3.0
 _FACE = "#fbfbf8"  # light and opaque: dark text on it stays legible in a dark theme
@@ -206,8 +211,19 @@ def _render(fig: Figure, draw: Callable[[int], object], frames: int, fps: float,
     if len(found) != frames:
         raise RuntimeError(f"only {len(found)} of {frames} frames fit in {EMBED_LIMIT_MB} MB: "
                            "use fewer frames")
-    png = base64.b64decode(found[still][1].replace("\\\n", ""))
-    return Animation(_offline(raw, alt), frames, dict(data), fig, draw, still, png)
+    images = [Image.open(io.BytesIO(base64.b64decode(data64.replace("\\\n", "")))).convert("RGB")
+              for _, data64 in found]
+    palette = images[still].quantize(colors=COLOURS, method=Image.Quantize.MEDIANCUT,
+                                     dither=Image.Dither.NONE)
+    pngs = []
+    for image in images:
+        buffer = io.BytesIO()
+        image.quantize(palette=palette, dither=Image.Dither.NONE).save(buffer, format="png")
+        pngs.append(buffer.getvalue())
+    encoded = iter(pngs)
+    raw = _FRAME.sub(lambda m: f'frames[{m.group(1)}] = "data:image/png;base64,'
+                               f'{base64.b64encode(next(encoded)).decode("ascii")}"', raw)
+    return Animation(_offline(raw, alt), frames, dict(data), fig, draw, still, pngs[still])
 
 
 def _dot_line(ax: Axes, color: str, gid: str, label: str | None = None, lw: float = 2.2,
@@ -222,7 +238,7 @@ def _dot_line(ax: Axes, color: str, gid: str, label: str | None = None, lw: floa
 # --- chapter 1 -----------------------------------------------------------------------------------
 
 
-def unit_circle_rotor(start: float = np.pi / 6, frames: int = 36, fps: float = 8.0) -> Animation:
+def unit_circle_rotor(start: float = np.pi / 6, frames: int = 30, fps: float = 8.0) -> Animation:
     r"""Animate the rotor of a growing angle :math:`\theta` turning the point :math:`p`.
 
     The orientation :math:`p` = :func:`rotors.planar.rotor` ``(start)`` stays fixed (blue);
@@ -317,7 +333,7 @@ def _space_axes(fig: Figure, position, limit: float, elev: float = 20.0, azim: f
 
 
 def rodrigues_sweep(v: ArrayLike = (1.0, 0.3, 1.5), axis: ArrayLike = (0.0, 0.0, 1.0),
-                    frames: int = 36, fps: float = 8.0) -> Animation:
+                    frames: int = 30, fps: float = 8.0) -> Animation:
     r"""Animate Rodrigues' rotation of ``v`` about ``axis`` for :math:`\theta` from 0 to a full turn.
 
     Drawn in 3D: the axis :math:`\mathbf{k}` (grey), the fixed :math:`\mathbf{v}` (blue) and its
@@ -415,7 +431,7 @@ def _one_vector_and_axis(v: ArrayLike, axis: ArrayLike) -> tuple[np.ndarray, np.
 
 
 def left_product_leak(v: ArrayLike = (0.6, 0.0, 0.8), axis: ArrayLike = (0.0, 0.0, 1.0),
-                      frames: int = 36, fps: float = 8.0) -> Animation:
+                      frames: int = 30, fps: float = 8.0) -> Animation:
     r"""Animate the left product :math:`q\,[0, \mathbf{v}]` as the guessed rotor's angle grows.
 
     For :math:`q = [\cos\theta, \mathbf{k}\sin\theta]` (:math:`\mathbf{k}` the unit ``axis``)
@@ -500,7 +516,7 @@ def left_product_leak(v: ArrayLike = (0.6, 0.0, 0.8), axis: ArrayLike = (0.0, 0.
 
 
 def sandwich_double_angle(v: ArrayLike = (0.6, 0.0, 0.8), axis: ArrayLike = (0.0, 0.0, 1.0),
-                          frames: int = 36, fps: float = 8.0) -> Animation:
+                          frames: int = 30, fps: float = 8.0) -> Animation:
     r"""Animate the sandwich :math:`q\,\mathbf{v}\,q^{*}` turning ``v`` by twice the rotor's angle.
 
     With :math:`q = [\cos\theta, \mathbf{k}\sin\theta]` and :math:`\theta` from 0 to just
@@ -594,7 +610,7 @@ def sandwich_double_angle(v: ArrayLike = (0.6, 0.0, 0.8), axis: ArrayLike = (0.0
 # --- chapter 6 -----------------------------------------------------------------------------------
 
 
-def double_cover(axis: ArrayLike = (2.0, 3.0, 6.0), frames: int = 40, fps: float = 8.0) -> Animation:
+def double_cover(axis: ArrayLike = (2.0, 3.0, 6.0), frames: int = 32, fps: float = 8.0) -> Animation:
     r"""Animate :math:`q(t) = [\cos\tfrac{t}{2}, \mathbf{k}\sin\tfrac{t}{2}]` over two full turns.
 
     Left: the four components of :math:`q(t)` = :func:`rotors.quaternion.exp` of
@@ -677,7 +693,7 @@ def double_cover(axis: ArrayLike = (2.0, 3.0, 6.0), frames: int = 40, fps: float
 
 
 def gimbal_lock(seq: str = "ZYX", first: float = 0.5, third: float = 0.2,
-                pitches: tuple[float, float] = (np.pi / 2, np.pi / 3), frames: int = 36,
+                pitches: tuple[float, float] = (np.pi / 2, np.pi / 3), frames: int = 30,
                 fps: float = 8.0) -> Animation:
     r"""Animate a change of the first Euler angle beside the opposite change of the third.
 
@@ -766,7 +782,7 @@ def gimbal_lock(seq: str = "ZYX", first: float = 0.5, third: float = 0.2,
 # --- chapter 8 -----------------------------------------------------------------------------------
 
 
-def interpolation_race(q0: ArrayLike, q1: ArrayLike, frames: int = 40, fps: float = 8.0) -> Animation:
+def interpolation_race(q0: ArrayLike, q1: ArrayLike, frames: int = 31, fps: float = 8.0) -> Animation:
     r"""Animate lerp, nlerp and slerp from ``q0`` to ``q1`` as :math:`t` runs from 0 to 1.
 
     Drawn in the plane of :math:`\mathbb{R}^4` that holds both unit quaternions (basis
