@@ -27,7 +27,7 @@ from .conftest import chapter_sources
 
 N = 6  # frames in the unit tests: enough to check, quick to render
 CHAPTERS_WITH_ANIMATIONS = {"01_plane", "02_space", "04_sides", "05_sandwich", "06_matrix",
-                            "07_conversions", "08_interpolation"}
+                            "07_conversions", "08_interpolation", "09_kinematics"}
 Q0 = quaternion.from_euler("ZYX", [0.3, -0.2, 0.4])
 Q1 = quaternion.from_euler("ZYX", [2.2, 0.6, -0.9])
 
@@ -56,6 +56,7 @@ def movies():
         "double_cover": animations.double_cover([2.0, 3.0, 6.0], frames=8),
         "gimbal_lock": animations.gimbal_lock("ZYX", 0.5, 0.2, (np.pi / 2, np.pi / 3), frames=N),
         "interpolation_race": animations.interpolation_race(Q0, Q1, frames=N + 1),
+        "gyro_drift": animations.gyro_drift([0.3, 0.2, 1.0], 0.2, frames=N),
     }
 
 
@@ -172,6 +173,25 @@ def test_interpolation_race_slerp_at_constant_speed_nlerp_not(movies):
     movie.draw_frame(2)
     plane = movie.data["plane"]
     assert_allclose(gid_line(movie, "slerp").get_xydata()[0], plane @ movie.data["slerp"][2], atol=1e-15)
+
+
+def test_gyro_drift_euler_steps_grow_the_norm_exponential_steps_do_not(movies):
+    movie = movies["gyro_drift"]
+    omega, dt = np.array([0.3, 0.2, 1.0]), 0.2
+    k = np.arange(N)
+    growth = np.sqrt(1.0 + np.sum((omega * dt / 2) ** 2))
+    assert_allclose(np.linalg.norm(movie.data["euler"], axis=1), growth ** k, rtol=1e-14)
+    # the exponential step at a constant rate is the exact solution q(t) = exp([0, omega t / 2])
+    exact = Rotation.from_rotvec(np.outer(k * dt, omega))
+    assert_allclose(movie.data["axes_exponential"], exact.as_matrix(), atol=1e-14)
+    # the Euler step turns about the same axis by 2 arctan(|omega| dt / 2) a step, scaled by |q|^2
+    angle = 2 * np.arctan(np.linalg.norm(omega) * dt / 2)
+    turned = Rotation.from_rotvec(np.outer(k * angle, omega / np.linalg.norm(omega))).as_matrix()
+    assert_allclose(movie.data["axes_euler"], (growth ** (2 * k))[:, None, None] * turned, atol=1e-14)
+    movie.draw_frame(5)
+    assert_allclose(tip(gid_line(movie, "euler y")), movie.data["axes_euler"][5][:, 1], atol=1e-15)
+    with pytest.raises(ValueError, match="dt"):
+        animations.gyro_drift(omega, 0.0, frames=2)
 
 
 # --- the HTML ----------------------------------------------------------------------------------

@@ -39,7 +39,7 @@ from . import _checks, planar, quaternion, rodrigues
 from .plotting import _complex_plane
 
 __all__ = ["Animation", "unit_circle_rotor", "rodrigues_sweep", "left_product_leak",
-           "sandwich_double_angle", "double_cover", "gimbal_lock", "interpolation_race"]
+           "sandwich_double_angle", "double_cover", "gimbal_lock", "interpolation_race", "gyro_drift"]
 
 #: Frames are rendered at this resolution (pixels per inch of the figure size).
 DPI = 72
@@ -873,3 +873,101 @@ def interpolation_race(q0: ArrayLike, q1: ArrayLike, frames: int = 31, fps: floa
            "and a blue dot moves along the arc at constant speed.")
     data = {"t": t, **paths, "turned": turned, "plane": plane}
     return _render(fig, draw, n, fps, alt, data, n // 3, [*points.values(), label])
+
+
+# --- chapter 9 -----------------------------------------------------------------------------------
+
+
+def gyro_drift(rate: ArrayLike = (0.3, 0.2, 1.0), dt: float = 0.2, frames: int = 30,
+               fps: float = 8.0) -> Animation:
+    r"""Animate a body integrated from a constant gyro reading by Euler and exponential steps.
+
+    From :math:`q_0 = 1`, each frame takes one step of :math:`\dot q = \tfrac12 q\,[0,
+    \boldsymbol{\omega}]` with the body rate ``rate`` over ``dt`` seconds: the Euler step
+    :math:`q_{k+1} = q_k\,[1, \boldsymbol{\omega}\Delta t/2]` and the exponential step
+    :math:`q_{k+1} = q_k\,e^{[0, \boldsymbol{\omega}\Delta t/2]}`, both with
+    :func:`rotors.quaternion.mul` (and :func:`rotors.quaternion.exp`), neither renormalised.
+    In 3D, the body's axes are drawn as :math:`q\,\mathbf{e}_j\,q^{*}`, the sandwich with the
+    conjugate, for both (exponential solid, Euler dashed): the Euler step's :math:`|q|` grows
+    by :math:`\sqrt{1 + |\boldsymbol{\omega}\Delta t/2|^2}` a step, so its axes grow by
+    :math:`|q|^2`; the readout gives both norms. One 3D panel, 4.0 x 3.8 inches.
+
+    Parameters
+    ----------
+    rate : array_like, shape (3,)
+        The constant body angular velocity, rad/s.
+    dt : float
+        The step, seconds (positive).
+    frames : int
+        Number of frames, 2 to 120 (frame :math:`k` shows :math:`q_k`).
+    fps : float
+        Frames per second when playing.
+
+    Returns
+    -------
+    Animation
+        ``data``: ``euler`` and ``exponential`` (frames, 4), the attitudes, and ``axes_euler``
+        and ``axes_exponential`` (frames, 3, 3), the drawn axes :math:`q\,\mathbf{e}_j\,q^{*}`
+        as columns.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import animations, quaternion as qt
+    >>> movie = animations.gyro_drift((0.0, 0.0, 1.0), 0.2, frames=3)
+    >>> np.round(qt.norm(movie.data["euler"]), 6), np.round(qt.norm(movie.data["exponential"]), 12)
+    (array([1.      , 1.004988, 1.01    ]), array([1., 1., 1.]))
+    """
+    n = _frame_count(frames)
+    omega = _checks.vector(rate, "rate")
+    if omega.shape != (3,):
+        raise ValueError("rate must be one 3-vector")
+    step = float(_checks.finite(dt, "dt"))
+    if step <= 0.0:
+        raise ValueError(f"dt must be positive, got {step}")
+    half = omega * step / 2.0
+    euler_factor = np.concatenate([[1.0], half])
+    exp_factor = quaternion.exp(quaternion.pure(half))
+    euler = np.empty((n, 4))
+    exponential = np.empty((n, 4))
+    euler[0] = exponential[0] = [1.0, 0.0, 0.0, 0.0]
+    for k in range(1, n):  # a recurrence: each step starts from the last
+        euler[k] = quaternion.mul(euler[k - 1], euler_factor)
+        exponential[k] = quaternion.mul(exponential[k - 1], exp_factor)
+    basis = quaternion.pure(np.eye(3))
+
+    def sandwich_axes(q: np.ndarray) -> np.ndarray:
+        turned = quaternion.mul(quaternion.mul(q[:, None, :], basis), quaternion.conj(q)[:, None, :])
+        return np.swapaxes(turned[..., 1:], -1, -2)  # columns: the turned x, y, z
+
+    axes_euler, axes_exponential = sandwich_axes(euler), sandwich_axes(exponential)
+    limit = 1.05 * max(1.0, float(np.abs(axes_euler).max()))
+    fig = _figure(4.0, 3.8)
+    ax = _space_axes(fig, (), limit, ticks=False)
+    ax.set_title("Integrating a constant rate, not renormalised", fontsize=_FONT + 1)
+    k_axis = omega / np.linalg.norm(omega) if np.linalg.norm(omega) > 0 else np.zeros(3)
+    ax.plot(*np.stack([-limit * k_axis, limit * k_axis]).T, color=_GUIDE, lw=1.0, ls=":",
+            label=r"rate axis $\boldsymbol{\omega}$")
+    colors = ("C3", "C2", "C0")
+    solid = [_dot_line(ax, c, f"exponential {a}", "exponential step" if a == "x" else None)
+             for a, c in zip("xyz", colors)]
+    dashed = [_dot_line(ax, c, f"euler {a}", "Euler step" if a == "x" else None, lw=1.4, ls="--")
+              for a, c in zip("xyz", colors)]
+    label = ax.text2D(0.5, 0.0, "", transform=ax.transAxes, ha="center", fontsize=_FONT, color="0.2")
+    ax.legend(loc="upper left", fontsize=_FONT - 1, framealpha=0.9, bbox_to_anchor=(-0.05, 1.0))
+
+    def draw(kk: int):
+        for lines, axes in ((solid, axes_exponential), (dashed, axes_euler)):
+            for j, line in enumerate(lines):
+                line.set_data_3d(*np.stack([np.zeros(3), axes[kk][:, j]]).T)
+        label.set_text(f"step {kk}: |q| = {quaternion.norm(exponential[kk]):.4f} (exponential), "
+                       f"{quaternion.norm(euler[kk]):.4f} (Euler)")
+        return [*solid, *dashed, label]
+
+    alt = ("Animation in 3D: two copies of a body's three axes turn together about a dotted "
+           "rate axis, one step a frame; the solid axes, integrated by exponential steps, keep "
+           "their length, while the dashed axes, integrated by Euler steps and not "
+           "renormalised, grow longer from frame to frame.")
+    data = {"euler": euler, "exponential": exponential, "axes_euler": axes_euler,
+            "axes_exponential": axes_exponential}
+    return _render(fig, draw, n, fps, alt, data, n - 1, [*solid, *dashed, label])
