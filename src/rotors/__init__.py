@@ -8,7 +8,8 @@ Modules, one idea each, in the order the book introduces them:
 - :mod:`rotors.compare`: measuring representations against each other: cost, drift, repair,
   singularities (chapter 10);
 - :mod:`rotors.symbolic`: :func:`~rotors.symbolic.is_identity`, the checker behind every theorem;
-- :mod:`rotors.plotting`: the book's figures.
+- :mod:`rotors.plotting`: the book's figures;
+- :mod:`rotors.animations`: the book's animations, played in the page without a kernel.
 
 :class:`GimbalLockWarning` is the warning of :func:`rotors.quaternion.to_euler` at gimbal lock.
 
@@ -23,5 +24,5 @@ rotations v' = q v q^-1, right-handed axes, radians.
 from . import compare, planar, quaternion, rodrigues
 from ._euler import GimbalLockWarning
 
-__all__ = ["planar", "rodrigues", "quaternion", "compare", "GimbalLockWarning"]
+__all__ = ["planar", "rodrigues", "quaternion", "compare", "animations", "GimbalLockWarning"]
 __version__ = "0.1.0"
