@@ -24,9 +24,8 @@ test: $(STAMP)
 	$(BIN)/python -m pytest
 
 notebooks: $(STAMP)
-	mkdir -p notebooks
-	for f in chapters/*.md; do $(BIN)/jupytext --quiet --to ipynb -o notebooks/$$(basename $$f .md).ipynb $$f; done
-	@echo "Notebooks (without outputs) written to notebooks/."
+	$(BIN)/python _ext/rotors_book.py notebooks chapters/*.md
+	@echo "Notebooks (inputs only, the files the book's download menu offers) written to notebooks/."
 
 lab: $(STAMP)
 	$(BIN)/jupyter lab chapters

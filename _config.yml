@@ -52,12 +52,29 @@ sphinx:
     - sphinx_exercise
     - sphinx_togglebutton
     - sphinx-mathjax-offline
+  # _ext/rotors_book.py (its docstring says more):
+  # 1. Sphinx 7.4 writes an inline script registered after the builder started twice, so
+  #    sphinx-thebe's `const THEBE_JS_URL` was declared twice on every page (a console error)
+  #    and sphinx-togglebutton's selector script was doubled; the extension makes the builder
+  #    see the two registrations as one. Dropping sphinx-thebe (unused: no launch buttons) is
+  #    not possible here: Jupyter Book 1 always loads it, and overriding `extensions` in
+  #    `config` would silently drop every `extra_extensions` entry.
+  # 2. Each chapter's notebook in the download menu: the theme offers `.ipynb` only when a
+  #    launch service is configured, and this offline book has none.
+  local_extensions:
+    rotors_book: _ext
   config:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     nb_merge_streams: true
     numfig: true
     html_show_sourcelink: false
+    # pydata-sphinx-theme reads the reader's choice from localStorage and falls back to the
+    # template variable `default_mode`, which nothing defines: a first visit (the preface, usually)
+    # set data-mode="" and logged "Got invalid theme mode: . Resetting to auto.". Follow the
+    # reader's system setting until they use the switch.
+    html_context:
+      default_mode: auto
     html_theme_options:
       search_bar_text: "Search the book…"
       use_download_button: true

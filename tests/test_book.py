@@ -111,6 +111,7 @@ def test_preface_credits_the_source_article_and_states_the_conventions(book):
 def test_the_configuration_fails_a_build_whose_cell_fails_or_warns(tmp_path, cell, evidence):
     """The real _config.yml, on a one-chapter book whose only cell raises or warns."""
     shutil.copy(ROOT / "_config.yml", tmp_path / "_config.yml")
+    shutil.copytree(ROOT / "_ext", tmp_path / "_ext")  # the local extension _config.yml loads
     (tmp_path / "_toc.yml").write_text("format: jb-book\nroot: intro\nchapters:\n  - file: chapter\n")
     (tmp_path / "intro.md").write_text("# Intro\n")
     header = (ROOT / "chapters" / "01_plane.md").read_text().split("---\n", 2)[1]

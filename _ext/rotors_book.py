@@ -1,0 +1,95 @@
+"""Local Sphinx extension of the Rotors book (registered in ``_config.yml``), and the notebook export.
+
+Two repairs of what Jupyter Book 1 writes into every page:
+
+1. Every inline script is written once. Sphinx 7.4 hands an inline script registered after the
+   HTML builder started (``app.add_js_file(None, body=...)``) to the builder at once with the file
+   name ``None``, and ``StandaloneHTMLBuilder.prepare_writing`` adds every registered asset again
+   with the file name ``''``; the two compare unequal, so the page gets the script twice.
+   Jupyter Book 1 always loads sphinx-thebe, whose ``init_thebe_core`` (``env-before-read-docs``)
+   registers ``const THEBE_JS_URL = ...``: written twice, it threw "Identifier 'THEBE_JS_URL' has
+   already been declared" on every page; sphinx-togglebutton's selector script was doubled too.
+   After the sources are read (``env-updated``: every extension has registered its assets, and
+   ``prepare_writing`` has not run) the builder's inline scripts get the file name ``''``, so the
+   second registration is recognised as the same asset. Each script is still written, once.
+
+2. Each chapter offers its notebook in the download menu, beside the Markdown source.
+   sphinx-book-theme lists an ``.ipynb`` only when the page context names one
+   (``ipynb_source``), and it sets that only when a launch service (Binder, JupyterHub, Colab,
+   thebe) is configured; this book is offline and has none. So, for every page that is a
+   notebook, the chapter is converted with jupytext (inputs only, exactly what ``make
+   notebooks`` writes: :func:`notebook_text`) into ``_sources/<page>.ipynb`` and named in the
+   context before the theme builds its buttons (priority 500 < 501).
+
+Run as a script, it writes the notebooks of the given chapters into a folder:
+``python _ext/rotors_book.py notebooks chapters/*.md`` (``make notebooks``).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any
+
+
+def notebook_text(source: Path) -> str:
+    """The chapter ``source`` (MyST Markdown) as ``.ipynb`` text, without outputs.
+
+    Cell ids are numbered (``cell-0``, ``cell-1``, ...) rather than random, so the same chapter
+    always gives the same bytes: the download in the book and ``make notebooks`` agree.
+    """
+    import jupytext
+
+    notebook = jupytext.read(source)
+    for number, cell in enumerate(notebook.cells):
+        cell["id"] = f"cell-{number}"
+    return jupytext.writes(notebook, fmt="ipynb")
+
+
+def unify_inline_scripts(app: Any, env: Any) -> None:
+    assets = getattr(app.builder, "_js_files", None)
+    if assets is None:  # a builder that writes no HTML
+        return
+    unique: list[Any] = []
+    for asset in assets:
+        if asset.filename is None:
+            asset = type(asset)("", priority=asset.priority, **asset.attributes)
+        if asset not in unique:
+            unique.append(asset)
+    assets[:] = unique
+
+
+def offer_notebook(app: Any, pagename: str, templatename: str, context: dict, doctree: Any) -> None:
+    if doctree is None or app.builder.name != "html":
+        return
+    if "kernelspec" not in app.env.metadata.get(pagename, {}):
+        return
+    source = Path(app.env.doc2path(pagename))
+    if source.suffix != ".md":
+        return
+    target = Path(app.outdir, "_sources", pagename + ".ipynb")
+    target.parent.mkdir(parents=True, exist_ok=True)
+    target.write_text(notebook_text(source), encoding="utf-8")
+    context["ipynb_source"] = pagename + ".ipynb"
+
+
+def setup(app: Any) -> dict[str, Any]:
+    app.connect("env-updated", unify_inline_scripts)
+    app.connect("html-page-context", offer_notebook, priority=500)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
+
+
+def main(argv: list[str]) -> int:
+    if len(argv) < 2:
+        print("usage: rotors_book.py OUTPUT_FOLDER CHAPTER.md ...", file=sys.stderr)
+        return 2
+    folder = Path(argv[0])
+    folder.mkdir(parents=True, exist_ok=True)
+    for name in argv[1:]:
+        source = Path(name)
+        (folder / f"{source.stem}.ipynb").write_text(notebook_text(source), encoding="utf-8")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
