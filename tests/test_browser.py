@@ -1,23 +1,64 @@
-"""Render built pages in headless Chromium with every remote host unreachable.
+"""Every page of the built book, as a reader sees it in Debian's Chromium, offline.
 
-MathJax must typeset the chapter's math from the book's own files. Skipped, with the reason,
-where Chromium is not installed (`apt-get install chromium`; `.ci/run` installs it).
+Playwright drives ``/usr/bin/chromium`` (never a downloaded browser) with a fresh profile per
+visit; every request that is not to the local test server is blocked and recorded. Each toc page
+is opened in the light theme (a first visit: nothing stored, the system prefers light), in the
+dark theme (the state the theme's switch stores: localStorage ``mode``/``theme`` = ``dark``) and
+at a phone's width (390 px), and a full-page screenshot of each is saved under the tests' output
+folder (or ``$ROTORS_SCREENSHOTS``), with ``page-weights.txt`` (bytes each page loads).
+
+Without Chromium these tests are skipped with the command that enables them; with
+``ROTORS_REQUIRE_BROWSER=1`` (set by ``.ci/run``) a missing browser is a failure.
 """
 
 from __future__ import annotations
 
 import functools
 import http.server
+import json
+import os
 import re
 import shutil
-import subprocess
 import threading
+from dataclasses import dataclass, field
+from html.parser import HTMLParser
+from pathlib import Path
+from urllib.parse import unquote, urlsplit
 
 import pytest
 
+from .conftest import ROOT, toc_files
+
 pytestmark = [pytest.mark.browser, pytest.mark.book]
 
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+CHROMIUM = os.environ.get("ROTORS_CHROMIUM") or shutil.which("chromium") or shutil.which(
+    "chromium-browser")
+REQUIRED = os.environ.get("ROTORS_REQUIRE_BROWSER") == "1"
+ENABLE = "install Debian's Chromium to run them: apt-get install chromium fonts-noto-cjk"
+ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+        "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic",
+        # belt and braces: even a request the route handler never sees cannot resolve a host
+        "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1"]
+PAGES = toc_files()
+MODES = ["light", "dark"]
+PHONE = 390
+MAX_PAGE_BYTES = 5 * 2**20  # design.md: no page over 5 MB with its figures and animations
+
+
+def require_browser():
+    """Skip (or, in CI, fail) with the reason when Chromium or Playwright is missing."""
+    problem = None
+    if CHROMIUM is None or not Path(CHROMIUM).exists():
+        problem = "Chromium is not installed"
+    else:
+        try:
+            import playwright.sync_api  # noqa: F401
+        except ImportError:
+            problem = "the playwright package is missing (make venv installs requirements.txt)"
+    if problem and REQUIRED:
+        pytest.fail(f"{problem}, and ROTORS_REQUIRE_BROWSER=1 requires the browser tests")
+    if problem:
+        pytest.skip(f"{problem}: the browser tests are skipped; {ENABLE}")
 
 
 class QuietHandler(http.server.SimpleHTTPRequestHandler):
@@ -25,34 +66,445 @@ class QuietHandler(http.server.SimpleHTTPRequestHandler):
         pass
 
 
+class Anchors(HTMLParser):
+    """The ids (and old-style ``<a name>``) a page defines: the fragments a link may target."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.ids: set[str] = set()
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if a.get("id"):
+            self.ids.add(a["id"])
+        if tag == "a" and a.get("name"):
+            self.ids.add(a["name"])
+
+
+# Runs in the page once it has loaded: waits for MathJax and the images, then measures.
+PROBE = r"""
+async (phone) => {
+  const within = (ms, promise) => Promise.race([promise, new Promise(r => setTimeout(r, ms))]);
+  if (window.MathJax && MathJax.startup && MathJax.startup.promise) {
+    await within(30000, MathJax.startup.promise);
+  }
+  const images = [...document.images];
+  images.forEach(img => { if (img.loading === 'lazy') img.loading = 'eager'; });
+  await within(20000, Promise.all(images.map(img => img.complete ? null :
+      new Promise(r => { img.addEventListener('load', r); img.addEventListener('error', r); }))));
+  const article = document.querySelector('article.bd-article') || document.body;
+  const text = el => (el.textContent || '').trim().replace(/\s+/g, ' ').slice(0, 80);
+  const where = el => {
+    const sec = el.closest('section[id]');
+    const fig = el.closest('figure[id]');
+    return `${el.tagName.toLowerCase()}.${[...el.classList].join('.')}` +
+      (fig ? ` in #${fig.id}` : sec ? ` in #${sec.id}` : '') + ` "${text(el).slice(0, 50)}"`;
+  };
+
+  // math: every source element typeset, no MathJax error, no TeX left in the prose
+  const sources = [...document.querySelectorAll('span.math, div.math')]
+      .filter(el => !el.closest('mjx-container'));
+  const untypeset = sources.filter(el => !el.querySelector('mjx-container')).map(where);
+  const containers = document.querySelectorAll('mjx-container').length;
+  const merrors = [...document.querySelectorAll('mjx-merror, [data-mjx-error]')].map(where);
+  const raw = [];
+  const walker = document.createTreeWalker(article, NodeFilter.SHOW_TEXT, {
+    acceptNode: n => n.parentElement.closest(
+        'pre, code, script, style, textarea, mjx-container, .highlight, .anim-controls')
+        ? NodeFilter.FILTER_REJECT : NodeFilter.FILTER_ACCEPT });
+  for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+    const m = n.nodeValue.match(/\\\(|\\\)|\\\[|\\\]|\$\$|\\begin\{|\\frac|\\mathbf|\$[^$\s][^$]*\$/);
+    if (m) raw.push(`${where(n.parentElement)}: ${m[0]}`);
+  }
+
+  // images and animations
+  const broken = images.filter(img => !(img.complete && img.naturalWidth > 0))
+      .map(img => img.getAttribute('src').slice(0, 120));
+  const animations = [...document.querySelectorAll('.animation')].map(div => {
+    const img = div.querySelector('img[id^="_anim_img"]');
+    const id = img ? img.id.replace('_anim_img', '') : '';
+    const player = window['anim' + id];
+    const frames = player && player.frames ? [...player.frames] : [];
+    return {
+      id, loaded: !!img && img.complete && img.naturalWidth > 0,
+      slider: !!div.querySelector('input.anim-slider[type=range]'),
+      buttons: [...div.querySelectorAll('.anim-buttons button')].map(b => b.title),
+      frames: frames.length,
+      frames_loaded: frames.filter(f => f.complete && f.naturalWidth > 0).length,
+    };
+  });
+
+  // boxes
+  const boxes = sel => [...article.querySelectorAll(sel)];
+  const visible = el => el.getBoundingClientRect().height > 10;
+  const count = sel => ({ all: boxes(sel).length, visible: boxes(sel).filter(visible).length });
+  const counts = {
+    theorem: count('div.proof.theorem'), proof_boxes: count('div.proof'),
+    exercise: count('div.exercise'), solution: count('div.solution'),
+    figure: count('figure'),
+    figure_with_caption: count('figure:has(figcaption)'),
+  };
+
+  // links: every href, resolved by the browser
+  const links = [...document.querySelectorAll('a[href]')].map(a => a.href);
+
+  // scripts: external ones by src, inline ones in <head> by text
+  const scripts = [...document.querySelectorAll('script')];
+  const srcs = scripts.filter(s => s.src).map(s => s.src.split('?')[0]);
+  const inline = [...document.head.querySelectorAll('script:not([src])')]
+      .map(s => s.textContent.trim()).filter(t => t);
+
+  // width: the document, and every element that sticks out of the viewport without being
+  // inside a scrolling box that fits; figures, tables and displays whose content is wider than
+  // their box and neither scrolls nor fits
+  const vw = document.documentElement.clientWidth;
+  const overflow = [];
+  if (phone) {
+    const fits = r => r.left >= -1 && r.right <= vw + 1;
+    const scrolls = el => ['auto', 'scroll'].includes(getComputedStyle(el).overflowX);
+    const reported = new Set();
+    for (const el of article.querySelectorAll('*')) {
+      const r = el.getBoundingClientRect();
+      if (r.width === 0 || fits(r)) continue;
+      let a = el.parentElement, inScroller = false;
+      while (a && a !== document.documentElement) {
+        if (reported.has(a)) { inScroller = true; break; }
+        if (scrolls(a) && fits(a.getBoundingClientRect())) { inScroller = true; break; }
+        a = a.parentElement;
+      }
+      if (!inScroller) {
+        reported.add(el);
+        overflow.push(`${where(el)} spans ${Math.round(r.left)}..${Math.round(r.right)} px`);
+      }
+    }
+    const boxesToMeasure = 'figure, table, div.math, mjx-container[display="true"], ' +
+        'div.cell_output, div.output, pre, div.animation';
+    for (const el of article.querySelectorAll(boxesToMeasure)) {
+      if (el.scrollWidth > el.clientWidth + 1 && !scrolls(el) &&
+          !(el.parentElement && scrolls(el.parentElement) &&
+            el.parentElement.scrollWidth > el.parentElement.clientWidth)) {
+        const ox = getComputedStyle(el).overflowX;
+        overflow.push(`${where(el)}: content ${el.scrollWidth} px in a ${el.clientWidth} px ` +
+            `box (overflow-x: ${ox})`);
+      }
+    }
+  }
+  return {
+    theme: document.documentElement.dataset.theme, mode: document.documentElement.dataset.mode,
+    title: document.title, sources: sources.length, containers, untypeset, merrors, raw,
+    images: images.length, broken, animations, counts, links, srcs, inline,
+    viewport: vw, scroll_width: document.documentElement.scrollWidth, overflow,
+    height: document.documentElement.scrollHeight,
+  };
+}
+"""
+
+
+@dataclass
+class Visit:
+    page: str
+    mode: str
+    width: int
+    report: dict
+    screenshot: Path
+    console_errors: list[str] = field(default_factory=list)
+    page_errors: list[str] = field(default_factory=list)
+    blocked: list[str] = field(default_factory=list)
+    failed: list[str] = field(default_factory=list)
+    loaded: list[str] = field(default_factory=list)
+
+
+class Site:
+    """The built book served on 127.0.0.1, and one Chromium that visits its pages."""
+
+    def __init__(self, html: Path, shots: Path) -> None:
+        from playwright.sync_api import sync_playwright
+
+        self.html = html
+        self.shots = shots
+        handler = functools.partial(QuietHandler, directory=str(html))
+        self.server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+        threading.Thread(target=self.server.serve_forever, daemon=True).start()
+        self.base = f"http://127.0.0.1:{self.server.server_address[1]}/"
+        self.playwright = sync_playwright().start()
+        self.browser = self.playwright.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+        self.visits: dict[tuple[str, str, int], Visit] = {}
+        self.anchors: dict[Path, set[str]] = {}
+
+    def close(self) -> None:
+        self.browser.close()
+        self.playwright.stop()
+        self.server.shutdown()
+        self.server.server_close()
+
+    def context(self, mode: str, width: int):
+        """A fresh profile; every request off the local server is blocked and recorded."""
+        context = self.browser.new_context(
+            viewport={"width": width, "height": 900 if width > PHONE else 844},
+            color_scheme="light", device_scale_factor=1, service_workers="block")
+        if mode == "dark":  # what the theme's switch stores when the reader picks dark
+            context.add_init_script(
+                "localStorage.setItem('mode', 'dark'); localStorage.setItem('theme', 'dark');")
+        context.blocked = []
+
+        def route(r):
+            if r.request.url.startswith(self.base):
+                r.continue_()
+            else:
+                context.blocked.append(r.request.url)
+                r.abort("blockedbyclient")
+
+        context.route("**/*", route)
+        return context
+
+    def open(self, context, url: str, record: Visit | None = None):
+        page = context.new_page()
+        if record is not None:
+            page.on("console", lambda m: m.type == "error" and record.console_errors.append(
+                f"{m.text} ({m.location.get('url', '')}:{m.location.get('lineNumber', '')})"))
+            page.on("pageerror", lambda e: record.page_errors.append(str(e)))
+            page.on("requestfailed", lambda r: record.failed.append(f"{r.url} {r.failure}"))
+            page.on("requestfinished", lambda r: record.loaded.append(r.url))
+            page.on("websocket", lambda w: record.blocked.append(w.url))
+        page.goto(url, wait_until="load", timeout=60000)
+        return page
+
+    def visit(self, name: str, mode: str = "light", width: int = 1280) -> Visit:
+        key = (name, mode, width)
+        if key not in self.visits:
+            context = self.context(mode, width)
+            shot = self.shots / f"{name.replace('/', '-')}-{mode}-{width}.png"
+            record = Visit(name, mode, width, {}, shot)
+            page = self.open(context, self.base + name + ".html", record)
+            record.report = page.evaluate(PROBE, width <= PHONE)
+            page.screenshot(path=str(shot), full_page=True)
+            record.blocked += context.blocked
+            context.close()
+            self.visits[key] = record
+        return self.visits[key]
+
+    def file_of(self, url: str) -> Path | None:
+        """The file under the book for a URL of the local server (None for another origin)."""
+        if not url.startswith(self.base):
+            return None
+        path = unquote(urlsplit(url).path)[1:] or "index.html"
+        target = self.html / path
+        return target / "index.html" if target.is_dir() else target
+
+    def ids(self, file: Path) -> set[str]:
+        if file not in self.anchors:
+            parser = Anchors()
+            parser.feed(file.read_text(encoding="utf-8"))
+            self.anchors[file] = parser.ids
+        return self.anchors[file]
+
+
 @pytest.fixture(scope="module")
-def served(book):
-    handler = functools.partial(QuietHandler, directory=str(book.html))
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    yield f"http://127.0.0.1:{server.server_address[1]}"
-    server.shutdown()
-    server.server_close()
+def site(request, tmp_path_factory):
+    require_browser()
+    book = request.getfixturevalue("book")
+    assert book.returncode == 0, book.log[-3000:]
+    shots = Path(os.environ["ROTORS_SCREENSHOTS"]) if os.environ.get("ROTORS_SCREENSHOTS") \
+        else tmp_path_factory.mktemp("screenshots")
+    shots.mkdir(parents=True, exist_ok=True)
+    s = Site(book.html, shots)
+    yield s
+    weights = page_weights(s)
+    (shots / "page-weights.txt").write_text("".join(
+        f"{size / 2**20:7.2f} MB  {name}: " + ", ".join(f"{f} {b / 2**10:.0f} kB" for b, f in top)
+        + "\n" for name, size, top in weights), encoding="utf-8")
+    print(f"\nscreenshots and page weights in {shots}")
+    s.close()
 
 
-def render(url: str, tmp_path) -> str:
-    """Return the DOM of ``url`` after its scripts ran, with no host but 127.0.0.1 reachable."""
-    cmd = [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-           "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic",
-           f"--user-data-dir={tmp_path / 'profile'}",
-           "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
-           "--virtual-time-budget=20000", "--dump-dom", url]
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    return proc.stdout
+def page_weights(site: Site) -> list[tuple[str, int, list[tuple[int, str]]]]:
+    """Bytes each page loads (HTML, scripts, styles, fonts, images), largest first, with its
+    largest files."""
+    weights = []
+    for (name, mode, width), visit in site.visits.items():
+        if mode != "light" or width <= PHONE:
+            continue
+        files = {site.file_of(url) for url in visit.loaded} - {None}
+        sizes = sorted(((f.stat().st_size, str(f.relative_to(site.html))) for f in files
+                        if f.is_file()), reverse=True)
+        weights.append((name, sum(size for size, _ in sizes), sizes[:6]))
+    return sorted(weights, key=lambda w: -w[1])
 
 
-@pytest.mark.skipif(CHROMIUM is None, reason="Chromium is not installed")
-def test_mathjax_typesets_the_chapter_offline(served, tmp_path):
-    dom = render(f"{served}/chapters/01_plane.html", tmp_path)
-    rendered = len(re.findall(r"<mjx-container", dom))
-    source = dom.count('class="math notranslate nohighlight"')
-    assert source > 10
-    assert rendered >= source, f"{rendered} of {source} math elements typeset"
-    assert "<mjx-merror" not in dom, "MathJax reported an error"
+def source_of(name: str) -> str:
+    path = ROOT / f"{name}.md"
+    return path.read_text(encoding="utf-8") if path.is_file() else ""
+
+
+def directives(source: str, *names: str) -> int:
+    """How many of the named MyST directives (backtick or colon fences) the source opens."""
+    pattern = r"^\s*(`{3,}|:{3,})\{(" + "|".join(re.escape(n) for n in names) + r")\}"
+    return len(re.findall(pattern, source, flags=re.M))
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("name", PAGES)
+def test_page_is_clean(site, name, mode):
+    """No console error, no uncaught exception, no failed or off-machine request."""
+    visit = site.visit(name, mode)
+    assert visit.console_errors == []
+    assert visit.page_errors == []
+    assert visit.blocked == [], "requests that would leave the machine"
+    assert visit.failed == []
+    expected = ("light", "auto") if mode == "light" else ("dark", "dark")
+    assert (visit.report["theme"], visit.report["mode"]) == expected
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("name", PAGES)
+def test_every_formula_is_typeset(site, name, mode):
+    report = site.visit(name, mode).report
+    assert report["untypeset"] == []
+    assert report["containers"] >= report["sources"]
+    assert report["merrors"] == [], "MathJax reported errors"
+    assert report["raw"] == [], "TeX left untypeset in the text"
+    if name.startswith("chapters/") and directives(source_of(name), "prf:theorem"):
+        assert report["sources"] > 10
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("name", PAGES)
+def test_every_image_and_animation_loads(site, name, mode):
+    report = site.visit(name, mode).report
+    assert report["broken"] == [], "images that did not load"
+    for animation in report["animations"]:
+        assert animation["loaded"], animation
+        assert animation["slider"], f"animation {animation['id']} has no frame slider"
+        for control in ("Play", "Pause", "Previous frame", "Next frame"):
+            assert control in animation["buttons"], f"animation {animation['id']}: no {control}"
+        assert animation["frames"] > 1
+        assert animation["frames_loaded"] == animation["frames"]
+
+
+@pytest.mark.parametrize("name", PAGES)
+def test_theorem_proof_exercise_and_figure_boxes_are_drawn(site, name):
+    """Each box the source opens is on the page, drawn (not collapsed to nothing)."""
+    source = source_of(name)
+    counts = site.visit(name).report["counts"]
+    expected = {
+        "theorem": directives(source, "prf:theorem"),
+        "proof_boxes": directives(source, *(f"prf:{kind}" for kind in PROOF_KINDS)),
+        "exercise": directives(source, "exercise", "exercise-start"),
+        "solution": directives(source, "solution", "solution-start"),
+        "figure": len(re.findall(r"^\s*:?name:\s*fig-", source, flags=re.M)),
+    }
+    for kind, number in expected.items():
+        assert counts[kind] == {"all": number, "visible": number}, kind
+    assert counts["figure_with_caption"]["all"] == expected["figure"], "a figure lacks a caption"
+
+
+PROOF_KINDS = ("theorem", "proof", "lemma", "corollary", "proposition", "definition", "axiom",
+               "remark", "conjecture", "criterion", "example", "property", "observation",
+               "algorithm", "assumption", "notation")
+
+
+@pytest.mark.parametrize("name", [p for p in PAGES if directives(source_of(p), "solution",
+                                                                 "solution-start")])
+def test_a_solution_opens_on_click(site, name):
+    context = site.context("light", 1280)
+    page = site.open(context, site.base + name + ".html")
+    try:
+        solution = page.locator("div.solution").first
+        body = solution.locator("section").first
+        assert not body.is_visible(), "the solution is shown before the reader asks"
+        solution.locator("button.toggle-button").click()
+        body.wait_for(state="visible", timeout=5000)
+        assert solution.evaluate("el => el.getBoundingClientRect().height") > 60
+    finally:
+        context.close()
+
+
+@pytest.mark.parametrize("name", PAGES)
+def test_links_resolve(site, name):
+    """Every link to a page of the book reaches a file, and every #fragment exists there."""
+    missing = []
+    for url in site.visit(name).report["links"]:
+        file = site.file_of(url)
+        if file is None:
+            continue
+        if not file.is_file():
+            missing.append(f"{url}: no such file")
+            continue
+        fragment = unquote(urlsplit(url).fragment)
+        if fragment and file.suffix == ".html" and fragment not in site.ids(file):
+            missing.append(f"{url}: no #{fragment} on {file.relative_to(site.html)}")
+    assert missing == []
+
+
+@pytest.mark.parametrize("name", PAGES)
+def test_scripts_are_loaded_once(site, name):
+    report = site.visit(name).report
+    twice = sorted({s for s in report["srcs"] if report["srcs"].count(s) > 1})
+    assert twice == []
+    inline = [t[:80] for t in report["inline"] if report["inline"].count(t) > 1]
+    assert inline == []
+    assert sum("togglebutton" in s for s in report["srcs"]) == 1
+
+
+@pytest.mark.parametrize("name", PAGES)
+def test_nothing_is_wider_than_a_phone(site, name):
+    visit = site.visit(name, "light", PHONE)
+    report = visit.report
+    assert visit.console_errors == [] and visit.page_errors == [] and visit.blocked == []
+    assert report["scroll_width"] <= report["viewport"], "the page scrolls sideways"
+    assert report["overflow"] == []
+
+
+def test_pages_are_light(site):
+    for name in PAGES:
+        site.visit(name)
+    heavy = [(name, size) for name, size, _ in page_weights(site) if size > MAX_PAGE_BYTES]
+    assert heavy == []
+
+
+def test_search_finds_a_word_from_a_chapter(site):
+    """Sphinx's search runs in the page, from searchindex.js: it must find each chapter."""
+    chapters = [p for p in PAGES if p.startswith("chapters/")]
+    queries = [("Rodrigues", None)] + [(site.visit(p).report["title"].split(" — ")[0], p)
+                                       for p in chapters]
+    context = site.context("light", 1280)
+    try:
+        for query, chapter in queries:
+            record = Visit("search", "light", 1280, {}, Path())
+            page = site.open(context, f"{site.base}search.html?q={query}", record)
+            page.wait_for_selector("#search-results ul.search li a", timeout=30000)
+            found = page.eval_on_selector_all("#search-results ul.search li a",
+                                              "links => links.map(a => a.href)")
+            pages = {urlsplit(u).path.lstrip("/").removesuffix(".html") for u in found}
+            assert record.console_errors == [] and record.page_errors == []
+            if chapter is None:
+                assert pages & set(chapters), f"{query!r} found only {sorted(pages)}"
+            else:
+                assert chapter in pages, f"{query!r} did not find {chapter}: {sorted(pages)}"
+            page.close()
+        assert context.blocked == []
+    finally:
+        context.close()
+
+
+def test_the_theme_switch_turns_the_page_dark(site):
+    context = site.context("light", 1280)
+    try:
+        record = Visit(PAGES[0], "light", 1280, {}, Path())
+        page = site.open(context, site.base + PAGES[0] + ".html", record)
+        assert page.evaluate("document.documentElement.dataset.theme") == "light"
+        page.locator("button.theme-switch-button").first.click()  # auto -> dark
+        assert page.evaluate("document.documentElement.dataset.theme") == "dark"
+        assert page.evaluate("localStorage.getItem('mode')") == "dark"
+        assert record.console_errors == [] and record.page_errors == []
+    finally:
+        context.close()
+
+
+def test_the_screenshots_are_saved(site):
+    for name in PAGES:
+        for mode in MODES:
+            assert site.visit(name, mode).screenshot.stat().st_size > 10_000
+        assert site.visit(name, "light", PHONE).screenshot.stat().st_size > 10_000
+    index = {f"{v.page} {v.mode} {v.width}": str(v.screenshot) for v in site.visits.values()}
+    (site.shots / "screenshots.json").write_text(json.dumps(index, indent=1), encoding="utf-8")
