@@ -7,7 +7,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 JB_FLAGS := --all -W -n --keep-going --builder html
 
-.PHONY: book test notebooks lab bench clean venv
+.PHONY: book test notebooks pdf lab bench clean venv
 
 venv: $(STAMP)
 
@@ -26,6 +26,12 @@ test: $(STAMP)
 notebooks: $(STAMP)
 	$(BIN)/python _ext/rotors_book.py notebooks chapters/*.md
 	@echo "Notebooks (inputs only, the files the book's download menu offers) written to notebooks/."
+
+# The whole book as one PDF: the single-page HTML build, printed by Debian's Chromium once
+# MathJax has typeset every formula (see _ext/book_pdf.py for why not LaTeX).
+pdf: $(STAMP)
+	$(BIN)/jupyter-book build . $(filter-out --builder html,$(JB_FLAGS)) --builder singlehtml
+	$(BIN)/python _ext/book_pdf.py _build/singlehtml _build/pdf/rotors.pdf .
 
 lab: $(STAMP)
 	$(BIN)/jupyter lab chapters

@@ -21,6 +21,13 @@ Two repairs of what Jupyter Book 1 writes into every page:
    notebooks`` writes: :func:`notebook_text`) into ``_sources/<page>.ipynb`` and named in the
    context before the theme builds its buttons (priority 500 < 501).
 
+3. The single-page build (``make pdf``) renders theorem boxes. Sphinx looks a node's HTML
+   visitor up under the builder's name and falls back to its format (``html``) only when no
+   extension registered a visitor for that name at all; sphinx-exercise registers ``singlehtml``
+   visitors, so sphinx-proof's ``html``-only visitors were not found ("unknown node type:
+   theorem_node"). For the single-page builder every ``html`` visitor that has no
+   ``singlehtml`` counterpart is registered under ``singlehtml`` too.
+
 Run as a script, it writes the notebooks of the given chapters into a folder:
 ``python _ext/rotors_book.py notebooks chapters/*.md`` (``make notebooks``).
 """
@@ -73,7 +80,17 @@ def offer_notebook(app: Any, pagename: str, templatename: str, context: dict, do
     context["ipynb_source"] = pagename + ".ipynb"
 
 
+def share_html_visitors(app: Any) -> None:
+    if app.builder.name != "singlehtml":
+        return
+    handlers = app.registry.translation_handlers
+    single = handlers.setdefault("singlehtml", {})
+    for node, visitors in handlers.get("html", {}).items():
+        single.setdefault(node, visitors)
+
+
 def setup(app: Any) -> dict[str, Any]:
+    app.connect("builder-inited", share_html_visitors)
     app.connect("env-updated", unify_inline_scripts)
     app.connect("html-page-context", offer_notebook, priority=500)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
