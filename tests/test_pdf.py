@@ -21,6 +21,7 @@ from pathlib import Path
 import pytest
 
 from .conftest import ROOT, toc_files
+from .test_browser import CHROMIUM, require_browser
 
 pytestmark = pytest.mark.book
 
@@ -54,12 +55,8 @@ def flat(text: str) -> str:
 
 @pytest.fixture(scope="module")
 def pdf(book) -> Path:
-    need("chromium", "chromium fonts-noto-cjk")
+    require_browser()  # Chromium and playwright, or the skip (the failure in CI) that says so
     need("pdftotext", "poppler-utils")
-    try:
-        import playwright.sync_api  # noqa: F401
-    except ImportError:
-        pytest.fail("the playwright package is missing (make venv installs requirements.txt)")
     assert book.returncode == 0, book.log[-3000:]
     out = book.html.parent.parent  # the folder the session's build used as --path-output
     jupyter_book = Path(sys.executable).with_name("jupyter-book")
@@ -70,6 +67,7 @@ def pdf(book) -> Path:
     assert proc.returncode == 0, log[-3000:]
     assert not re.search(r"WARNING|ERROR|CRITICAL", log), log[-3000:]
     target = out / "_build" / "pdf" / "rotors.pdf"
+    os.environ.setdefault("ROTORS_CHROMIUM", CHROMIUM)
     load_printer().print_book(out / "_build" / "singlehtml", target, ROOT)
     return target
 
