@@ -96,6 +96,13 @@ def setup(app: Any) -> dict[str, Any]:
     return {"parallel_read_safe": True, "parallel_write_safe": True}
 
 
+def is_notebook(source: Path) -> bool:
+    """Whether a MyST file is a notebook (its front matter names a kernel), not plain text."""
+    import jupytext
+
+    return "kernelspec" in jupytext.read(source).metadata
+
+
 def main(argv: list[str]) -> int:
     if len(argv) < 2:
         print("usage: rotors_book.py OUTPUT_FOLDER CHAPTER.md ...", file=sys.stderr)
@@ -104,7 +111,8 @@ def main(argv: list[str]) -> int:
     folder.mkdir(parents=True, exist_ok=True)
     for name in argv[1:]:
         source = Path(name)
-        (folder / f"{source.stem}.ipynb").write_text(notebook_text(source), encoding="utf-8")
+        if is_notebook(source):  # an appendix in plain Markdown has no notebook
+            (folder / f"{source.stem}.ipynb").write_text(notebook_text(source), encoding="utf-8")
     return 0
 
 

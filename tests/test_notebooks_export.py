@@ -21,6 +21,15 @@ from .conftest import ROOT, chapter_sources, toc_files
 EXPORT = ROOT / "_ext" / "rotors_book.py"
 
 
+def is_notebook(name: str) -> bool:
+    """A page written as a notebook: its front matter names a kernel."""
+    text = (ROOT / f"{name}.md").read_text(encoding="utf-8")
+    return text.startswith("---\n") and "kernelspec:" in text.split("\n---\n", 1)[0]
+
+
+NOTEBOOKS = [name for name in toc_files() if name.startswith("chapters/") and is_notebook(name)]
+
+
 class DownloadLinks(HTMLParser):
     def __init__(self) -> None:
         super().__init__()
@@ -52,7 +61,7 @@ def chapter_code(path) -> list[str]:
 
 
 @pytest.mark.book
-@pytest.mark.parametrize("name", [n for n in toc_files() if n.startswith("chapters/")])
+@pytest.mark.parametrize("name", NOTEBOOKS)
 def test_each_chapter_offers_its_notebook_beside_the_markdown(book, name):
     page = book.html / f"{name}.html"
     parser = DownloadLinks()
@@ -72,10 +81,15 @@ def test_each_chapter_offers_its_notebook_beside_the_markdown(book, name):
 @pytest.mark.book
 def test_make_notebooks_writes_the_files_the_book_offers(book, tmp_path):
     written = {p.name: p.read_bytes() for p in export(tmp_path)}
-    assert set(written) == {f"{p.stem}.ipynb" for p in sorted((ROOT / "chapters").glob("*.md"))}
-    for source in chapter_sources():
-        offered = book.html / "_sources" / "chapters" / f"{source.stem}.ipynb"
-        assert written[offered.name] == offered.read_bytes(), offered.name
+    notebooks = [p.stem for p in sorted((ROOT / "chapters").glob("*.md"))
+                 if is_notebook(f"chapters/{p.stem}")]
+    assert set(written) == {f"{stem}.ipynb" for stem in notebooks}
+    assert {f"chapters/{stem}" for stem in notebooks} >= set(NOTEBOOKS)
+    assert {s.stem for s in chapter_sources()} <= set(notebooks)
+    for stem in notebooks:
+        offered = book.html / "_sources" / "chapters" / f"{stem}.ipynb"
+        if offered.is_file():  # a notebook that is in the toc
+            assert written[offered.name] == offered.read_bytes(), offered.name
 
 
 @pytest.mark.notebooks

@@ -49,6 +49,15 @@ def title_of(name: str) -> str:
     return re.search(r"^# (.+)$", source, flags=re.M).group(1).strip()
 
 
+def numbered_chapters() -> list[str]:
+    """The files of the numbered parts of _toc.yml, in order: chapter 1, 2, ..."""
+    import yaml
+
+    toc = yaml.safe_load((ROOT / "_toc.yml").read_text(encoding="utf-8"))
+    return [c["file"] for part in toc.get("parts", []) if part.get("numbered")
+            for c in part["chapters"]]
+
+
 def flat(text: str) -> str:
     return re.sub(r"\s+", " ", text)
 
@@ -103,7 +112,7 @@ def test_every_figure_is_drawn(pdf):
     from PIL import Image
 
     pages = pages_text(pdf)
-    numbered = [n for n in toc_files() if n.startswith("chapters/")]
+    numbered = numbered_chapters()
     expected = []
     for number, name in enumerate(numbered, 1):
         source = (ROOT / f"{name}.md").read_text(encoding="utf-8")
