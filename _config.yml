@@ -11,6 +11,7 @@ exclude_patterns:
   - "**/.*"
   - "**.ipynb_checkpoints"
   - notebooks
+  - mutants
   - README.md
   - tests
   - benchmarks
@@ -52,6 +53,8 @@ sphinx:
     - sphinx_exercise
     - sphinx_togglebutton
     - sphinx-mathjax-offline
+    - sphinx.ext.autodoc
+    - sphinx.ext.napoleon
   # _ext/rotors_book.py (its docstring says more):
   # 1. Sphinx 7.4 writes an inline script registered after the builder started twice, so
   #    sphinx-thebe's `const THEBE_JS_URL` was declared twice on every page (a console error)
@@ -64,6 +67,20 @@ sphinx:
   local_extensions:
     rotors_book: _ext
   config:
+    # The API appendix (chapters/api.md): numpydoc sections by napoleon; no type hints in the
+    # signatures and plain-text types in the fields, since ArrayLike and friends have no target
+    # without intersphinx (the book loads nothing from the internet).
+    autodoc_typehints: none
+    autodoc_member_order: bysource
+    napoleon_google_docstring: false
+    napoleon_numpy_docstring: true
+    napoleon_use_param: false
+    napoleon_use_rtype: false
+    napoleon_use_ivar: true
+    # Docstrings name numpy and matplotlib objects (numpy.unwrap, matplotlib.figure.Figure);
+    # without intersphinx they have no target, and are shown as plain names.
+    nitpick_ignore_regex:
+      - ["py:.*", "(numpy|matplotlib|scipy|sympy)(\\..*)?"]
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     nb_merge_streams: true

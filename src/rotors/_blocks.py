@@ -12,6 +12,7 @@ arithmetic (and ``.conjugate()``), so it runs unchanged on Python numbers and on
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import numpy as np
@@ -32,34 +33,42 @@ def broadcast_rows(arrays: tuple[FloatArray, ...], names: str) -> tuple[tuple[in
     Returns the common leading shape and, for each array of shape (..., w), an (n, w) array
     (a view of the input when it already has the full shape and is contiguous, else a copy).
     """
-    shape = _checks.batch_shape(*(a.shape[:-1] for a in arrays), names=names)
+    shapes = [a.shape[:-1] for a in arrays]
+    same = all(other == shapes[0] for other in shapes[1:])  # the common case: no broadcasting
+    shape = shapes[0] if same else _checks.batch_shape(*shapes, names=names)
     rows = [
-        np.ascontiguousarray(np.broadcast_to(a, shape + a.shape[-1:])).reshape(-1, a.shape[-1])
+        np.ascontiguousarray(a if same else np.broadcast_to(a, shape + a.shape[-1:])).reshape(-1, a.shape[-1])
         for a in arrays
     ]
     return shape, rows
 
 
-def apply(formula: Formula, width: int, rows: list[FloatArray], dtype: type = np.float64) -> FloatArray:
-    """Return the (n, width) float array of ``formula`` applied row by row to ``rows``.
+def apply(formula: Formula, width: int, rows: list[FloatArray], dtype: type = np.float64) -> tuple[FloatArray, bool]:
+    """Return the (n, width) float array of ``formula`` applied row by row to ``rows``, and a check.
 
     The columns of every row array, viewed as ``dtype`` (``np.complex128`` pairs up
     neighbouring floats), are passed as positional arguments; ``formula`` returns the output
     columns, ``width`` floats in all. Floating-point exceptions (a division by zero, an
     overflow) are not raised here: they leave inf or NaN in the result, for the caller to
-    check and explain.
+    check and explain. The second value is True when the sum of every block of the result is
+    finite, as it is whenever every entry is finite and the entries are not near the float limit:
+    the sum is taken while the block is still in cache, so this check costs no pass over memory.
+    When it is False, the caller looks at the entries themselves.
     """
     n = rows[0].shape[0]
     # Python's complex product rounds differently from numpy's (which may fuse multiply-adds),
     # so only real formulas take the scalar path: any batch size then gives the same bits.
     if n == 1 and np.dtype(dtype).kind == "f":
-        scalars = [x for r in rows for x in r[0].view(dtype).tolist()]
+        # (only float64 rows come here, so the views as dtype and as float64 change nothing)
+        scalars = [x for r in rows for x in r[0].view(dtype).tolist()]  # pragma: no mutate -- see above
         try:
             result = formula(*scalars)
         except (ZeroDivisionError, OverflowError):
             result = [np.nan] * width
-        return np.array(result, dtype=dtype).view(np.float64).reshape(1, width)
+        out = np.array(result, dtype=dtype).view(np.float64).reshape(1, width)
+        return out, bool(np.isfinite(out).all())
     out = np.empty((n, width))
+    finite = True
     columns_out = out.view(dtype)
     with np.errstate(all="ignore"):
         for start in range(0, n, BLOCK_ROWS):
@@ -67,4 +76,5 @@ def apply(formula: Formula, width: int, rows: list[FloatArray], dtype: type = np
             columns = [c for r in rows for c in r[block].view(dtype).T]
             for j, column in enumerate(formula(*columns)):
                 columns_out[block, j] = column
-    return out
+            finite = finite and math.isfinite(np.add.reduce(out[block], axis=None))
+    return out, finite

@@ -20,11 +20,12 @@ IntArray = NDArray[np.int64]
 def numeric(x: ArrayLike, name: str, *, dtype: type = np.float64) -> NDArray:
     """Return ``x`` as an array of ``dtype``, raising ValueError if it is not made of numbers.
 
-    Strings are refused (numpy would parse them), and so are complex numbers where ``dtype`` is real.
+    Strings are refused (numpy would parse them), and so are booleans (a mask passed by mistake
+    is no coordinate), object arrays, and complex numbers where ``dtype`` is real.
     """
     raw = np.asarray(x)
     is_complex = np.dtype(dtype).kind == "c"
-    if raw.dtype.kind not in ("biufc" if is_complex else "biuf"):
+    if raw.dtype.kind not in ("iufc" if is_complex else "iuf"):
         raise ValueError(f"{name} must be {'numbers' if is_complex else 'real numbers'}, got {x!r}")
     return raw.astype(dtype, copy=False)
 
@@ -64,6 +65,29 @@ def vector(v: ArrayLike, name: str = "v", *, check_finite: bool = True) -> Float
     return trailing(v, 3, name, check_finite=check_finite)
 
 
+def _largest(arr: FloatArray) -> FloatArray:
+    """Return the largest absolute component of each row (last axis) of ``arr``.
+
+    Taken column by column: numpy's reduction along a short last axis is several times slower
+    than three or four element-wise maxima (66 ms against 11 ms for 10^6 quaternions).
+    """
+    columns = np.moveaxis(arr, -1, 0)
+    largest = np.abs(columns[0])
+    for column in columns[1:]:
+        largest = np.maximum(largest, np.abs(column))
+    return largest
+
+
+def _scaled(arr: FloatArray, largest: FloatArray) -> tuple[FloatArray, IntArray]:
+    """Return :func:`row_scaled` of ``arr``, given the largest absolute component of each row."""
+    _, exponent = np.frexp(largest)
+    if exponent.size and -1000 < exponent.min() and exponent.max() < 1000:
+        # 2**-exponent is then a normal float, and multiplying by it rounds exactly as
+        # np.ldexp does, at a third of the cost.
+        return arr * np.ldexp(1.0, -exponent)[..., None], exponent
+    return np.ldexp(arr, -exponent[..., None]), exponent
+
+
 def row_scaled(arr: FloatArray) -> tuple[FloatArray, IntArray]:
     """Split each row (last axis) as ``mantissa * 2**exponent`` with max |mantissa| in [0.5, 1).
 
@@ -71,15 +95,14 @@ def row_scaled(arr: FloatArray) -> tuple[FloatArray, IntArray]:
     component is so much smaller than the largest that it falls into the subnormal range; a zero
     row stays zero with exponent 0.
     """
-    _, exponent = np.frexp(np.max(np.abs(arr), axis=-1, initial=0.0))
-    return np.ldexp(arr, -exponent[..., None]), exponent
+    return _scaled(arr, _largest(arr))
 
 
 def row_norm(arr: FloatArray) -> FloatArray:
     """Return the Euclidean length of each row: no intermediate overflow or underflow."""
     mantissa, exponent = row_scaled(arr)
     with np.errstate(over="ignore"):  # a norm beyond float64 is inf, for the caller to report
-        return np.ldexp(np.sqrt(np.einsum("...i,...i->...", mantissa, mantissa)), exponent)
+        return np.ldexp(np.sqrt(np.einsum("...i,...i->...", mantissa, mantissa)), exponent)  # pragma: no mutate -- einsum takes any letter
 
 
 def finite_result(out: FloatArray, what: str) -> FloatArray:
@@ -91,10 +114,10 @@ def finite_result(out: FloatArray, what: str) -> FloatArray:
 
 def nonzero_rows(arr: FloatArray, name: str, what: str) -> tuple[FloatArray, IntArray]:
     """Return :func:`row_scaled` of ``arr``, raising ValueError if a row is zero."""
-    mantissa, exponent = row_scaled(arr)
-    if np.any(np.all(mantissa == 0.0, axis=-1)):
+    largest = _largest(arr)
+    if not np.all(largest):
         raise ValueError(f"{name} has a zero {what}")
-    return mantissa, exponent
+    return _scaled(arr, largest)
 
 
 def nonzero_quaternion(q: ArrayLike, name: str = "q") -> tuple[FloatArray, IntArray]:
@@ -104,7 +127,7 @@ def nonzero_quaternion(q: ArrayLike, name: str = "q") -> tuple[FloatArray, IntAr
 
 def unit_rows(mantissa: FloatArray) -> FloatArray:
     """Return the nonzero rows of a :func:`row_scaled` mantissa divided by their lengths."""
-    return mantissa / np.sqrt(np.einsum("...i,...i->...", mantissa, mantissa))[..., None]
+    return mantissa / np.sqrt(np.einsum("...i,...i->...", mantissa, mantissa))[..., None]  # pragma: no mutate -- einsum takes any letter
 
 
 def unit_axis(axis: ArrayLike, name: str = "axis") -> FloatArray:
@@ -119,3 +142,28 @@ def batch_shape(*shapes: tuple[int, ...], names: str) -> tuple[int, ...]:
     except ValueError as exc:
         pretty = ", ".join(str(s) for s in shapes)
         raise ValueError(f"the leading shapes of {names} do not broadcast: {pretty}") from exc
+
+
+def canonical_rows(q: FloatArray) -> FloatArray:
+    """Return a new array of the rows of finite (..., 4) ``q`` or their negatives, whichever
+    has its first nonzero component positive (no negative zeros): the sign rule of
+    :func:`rotors.quaternion.canonical`, in two passes where the scalar part decides."""
+    s = q[..., 0]
+    flip = np.asarray(s < 0.0)  # an array also for one quaternion, to be patched below
+    tie = s == 0.0  # half-turns (and zero rows): decided by x, then y, then z
+    if tie.any():
+        rest = q[tie][:, 1:]
+        first = np.take_along_axis(rest, np.argmax(rest != 0.0, axis=-1)[:, None], axis=-1)[:, 0]
+        flip[tie] = first < 0.0
+    return np.where(flip[..., None], -q, q) + 0.0  # + 0.0 turns -0.0 into +0.0
+
+
+def lengths(v: FloatArray) -> FloatArray:
+    """Row lengths of finite ``v``: one sum of squares, redone by :func:`row_norm` only for
+    the rows whose squares underflow or overflow (lengths below 2**-480 or above 2**480)."""
+    n2 = np.einsum("...i,...i->...", v, v)
+    length = np.asarray(np.sqrt(n2))  # an array also for one row, to be patched below
+    odd = (n2 < 2.0**-960) | (n2 > 2.0**960)
+    if odd.any():
+        length[odd] = row_norm(v[odd])
+    return length

@@ -13,6 +13,8 @@ s, x, y, z, is positive (so :math:`s \ge 0`). Inputs are never modified.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -68,8 +70,8 @@ def mul(p: ArrayLike, q: ArrayLike) -> FloatArray:
     left = _checks.quaternion(p, "p", check_finite=False)
     right = _checks.quaternion(q, "q", check_finite=False)
     shape, rows = _blocks.broadcast_rows((left, right), "p and q")
-    out = _blocks.apply(_product, 4, rows, np.complex128)
-    if not np.isfinite(out).all():  # every entry of p and q enters every component
+    out, finite = _blocks.apply(_product, 4, rows, np.complex128)
+    if not (finite or np.isfinite(out).all()):  # every entry of p and q enters every component
         _checks.require_finite(left, "p")
         _checks.require_finite(right, "q")
         _checks.finite_result(out, "the product")
@@ -158,9 +160,16 @@ def pure(v: ArrayLike) -> FloatArray:
 _SAFE_NORM2 = (2.0**-16, 2.0**16)
 
 
-def _guarded(norm2: float) -> float:
-    """Return ``norm2`` inside the safe range, else 0 or NaN: the caller's division then gives inf or NaN."""
-    return norm2 * ((norm2 > _SAFE_NORM2[0]) * (norm2 < _SAFE_NORM2[1]))
+def _guarded(norm2: FloatArray | float) -> FloatArray | float:
+    """Return ``norm2`` inside the safe range, else 0 or NaN: the caller's division then gives inf or NaN.
+
+    An array whose entries all lie inside is returned as it is after two reductions, cheaper
+    than the four element-wise operations that mark the entries outside.
+    """
+    low, high = _SAFE_NORM2
+    if not isinstance(norm2, float) and low < norm2.min() and norm2.max() < high:
+        return norm2
+    return norm2 * ((norm2 > low) * (norm2 < high))
 
 
 def _evaluate(formula: _blocks.Formula, width: int, q: FloatArray, v: FloatArray | None = None) -> FloatArray:
@@ -174,18 +183,18 @@ def _evaluate(formula: _blocks.Formula, width: int, q: FloatArray, v: FloatArray
     of two (exact: the same rotation), and a result still beyond float64 is reported as such.
     """
     others = [] if v is None else [v]
-    out = _blocks.apply(formula, width, [q, *others])
-    if np.isfinite(out).all():  # the common case, one fast pass
+    out, finite = _blocks.apply(formula, width, [q, *others])
+    if finite or np.isfinite(out).all():  # the common case: checked block by block, in cache
         return out
     with np.errstate(all="ignore"):  # row sums by BLAS: non-finite where a row is (or is huge)
         bad = ~np.isfinite(out @ np.ones(width))
     q_mantissa, _ = _checks.nonzero_quaternion(q[bad])  # names a NaN, an inf or a zero q
     if v is None:
-        again = _blocks.apply(formula, width, [q_mantissa])
+        again = _blocks.apply(formula, width, [q_mantissa])[0]
     else:
         v_mantissa, v_exponent = _checks.row_scaled(_checks.require_finite(v[bad], "v"))
         with np.errstate(over="ignore"):  # an overflow is reported just below
-            again = np.ldexp(_blocks.apply(formula, width, [q_mantissa, v_mantissa]), v_exponent[:, None])
+            again = np.ldexp(_blocks.apply(formula, width, [q_mantissa, v_mantissa])[0], v_exponent[:, None])
     out[bad] = _checks.finite_result(again, "the result")
     return out
 
@@ -245,11 +254,13 @@ def rotate(q: ArrayLike, v: ArrayLike) -> FloatArray:
     if arr.size == 4 and vec.size > 3:
         shape = _checks.batch_shape(arr.shape[:-1], vec.shape[:-1], names="q and v")
         matrix = _evaluate(_matrix, 9, arr.reshape(1, 4)).reshape(3, 3)
-        # (R v^T)^T, with the long axis last for BLAS: twice as fast as v @ R^T
+        # (R v^T)^T, with the long axis last for BLAS: twice as fast as v @ R^T (or as a blocked
+        # product copied into C order). Checked by one sum of the contiguous R v^T, finite only
+        # if every entry is; a sum that overflows falls back to looking at the entries.
         with np.errstate(all="ignore"):  # NaN, inf and overflow are caught just below
-            out = (matrix @ vec.reshape(-1, 3).T).T.reshape(shape + (3,))
-        if np.isfinite(out).all():
-            return out
+            product = matrix @ vec.reshape(-1, 3).T
+            if math.isfinite(np.add.reduce(product, axis=None)) or np.isfinite(product).all():
+                return product.T.reshape(shape + (3,))
         arr = np.broadcast_to(arr, shape + (4,))  # NaN, inf or overflow: let the rows tell
     shape, rows = _blocks.broadcast_rows((arr, vec), "q and v")
     return _evaluate(_rotated, 3, *rows).reshape(shape + (3,))
@@ -316,11 +327,9 @@ def canonical(q: ArrayLike) -> FloatArray:
     >>> qt.canonical([-0.5, 0.5, -0.5, 0.5])
     array([ 0.5, -0.5,  0.5, -0.5])
     >>> qt.canonical([0.0, 0.0, -1.0, 0.0])
-    array([0., 1., 0., 0.])
+    array([0., 0., 1., 0.])
     """
-    arr = _checks.quaternion(q)
-    first = np.take_along_axis(arr, np.argmax(arr != 0.0, axis=-1)[..., None], axis=-1)
-    return np.where(first < 0.0, -arr, arr) + 0.0  # + 0.0: no negative zeros from the flip
+    return _checks.canonical_rows(_checks.quaternion(q))  # s decides; x, y, z only where s = 0
 
 
 def from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
@@ -355,7 +364,7 @@ def from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
     half = _checks.finite(angle, "angle")[..., None] / 2.0
     shape = _checks.batch_shape(k.shape[:-1], half.shape[:-1], names="axis and angle")
     scalar = np.broadcast_to(np.cos(half), shape + (1,))
-    return canonical(np.concatenate([scalar, k * np.sin(half)], axis=-1))
+    return _checks.canonical_rows(np.concatenate([scalar, k * np.sin(half)], axis=-1))
 
 
 def to_axis_angle(q: ArrayLike) -> tuple[FloatArray, FloatArray]:
@@ -386,10 +395,24 @@ def to_axis_angle(q: ArrayLike) -> tuple[FloatArray, FloatArray]:
     (array([0. , 0.6, 0.8]), 2.0)
     """
     mantissa, _ = _checks.nonzero_quaternion(q)
-    arr = canonical(mantissa)
+    arr = _checks.canonical_rows(mantissa)
     u = arr[..., 1:]
     length = _checks.row_norm(u)  # no underflow for angles far below 1e-154
     angle = 2.0 * np.arctan2(length, arr[..., 0])
     safe = np.where(length > 0.0, length, 1.0)
     axis = np.where((length > 0.0)[..., None], u / safe[..., None], [1.0, 0.0, 0.0])
     return axis, angle[()]
+
+
+# The rest of the public API, one idea a module (each re-exported here under the book's name).
+from ._euler import GIMBAL_LOCK_THRESHOLD, GimbalLockWarning, from_euler, to_euler  # noqa: E402
+from ._interpolate import angle_between, exp, log, slerp  # noqa: E402
+from ._matrix import ORTHONORMAL_TOLERANCE, from_matrix  # noqa: E402
+from ._rotvec import from_rotvec, to_rotvec  # noqa: E402
+
+__all__ += [
+    "from_rotvec", "to_rotvec", "from_matrix", "from_euler", "to_euler", "exp", "log", "slerp",
+    "angle_between", "GimbalLockWarning", "GIMBAL_LOCK_THRESHOLD", "ORTHONORMAL_TOLERANCE",
+]
+from ._spline import squad, squad_controls  # noqa: E402  (chapter 8; helper P2)
+__all__ += ["squad", "squad_controls"]
