@@ -64,6 +64,7 @@ sphinx:
   #    `config` would silently drop every `extra_extensions` entry.
   # 2. Each chapter's notebook in the download menu: the theme offers `.ipynb` only when a
   #    launch service is configured, and this offline book has none.
+  # 3. The single-page build of `make pdf` finds sphinx-proof's HTML visitors (theorem boxes).
   local_extensions:
     rotors_book: _ext
   config:

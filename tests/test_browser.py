@@ -161,7 +161,10 @@ async (phone) => {
   const overflow = [];
   if (phone) {
     const fits = r => r.left >= -1 && r.right <= vw + 1;
-    const scrolls = el => ['auto', 'scroll'].includes(getComputedStyle(el).overflowX);
+    // overflow does not apply to inline boxes: an inline span.math with overflow-x: auto
+    // does not scroll, it widens the page
+    const scrolls = el => ['auto', 'scroll'].includes(getComputedStyle(el).overflowX) &&
+        getComputedStyle(el).display !== 'inline';
     const reported = new Set();
     for (const el of article.querySelectorAll('*')) {
       const r = el.getBoundingClientRect();
