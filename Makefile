@@ -9,7 +9,7 @@ STAMP  := $(VENV)/.installed
 # The build flags: tests/conftest.py reads this line, so the tests build the book exactly so.
 JB_FLAGS := --all -W -n --keep-going --builder html
 
-.PHONY: book test notebooks lab bench mutants clean venv
+.PHONY: book test notebooks pdf lab bench mutants clean venv
 
 venv: $(STAMP)
 
@@ -26,9 +26,14 @@ test: $(STAMP)
 	$(BIN)/python -m pytest
 
 notebooks: $(STAMP)
-	mkdir -p notebooks
-	for f in chapters/*.md; do $(BIN)/jupytext --quiet --to ipynb -o notebooks/$$(basename $$f .md).ipynb $$f; done
-	@echo "Notebooks (without outputs) written to notebooks/."
+	$(BIN)/python _ext/rotors_book.py notebooks chapters/*.md
+	@echo "Notebooks (inputs only, the files the book's download menu offers) written to notebooks/."
+
+# The whole book as one PDF: the single-page HTML build, printed by Debian's Chromium once
+# MathJax has typeset every formula (see _ext/book_pdf.py for why not LaTeX).
+pdf: $(STAMP)
+	$(BIN)/jupyter-book build . $(filter-out --builder html,$(JB_FLAGS)) --builder singlehtml
+	$(BIN)/python _ext/book_pdf.py _build/singlehtml _build/pdf/rotors.pdf .
 
 lab: $(STAMP)
 	$(BIN)/jupyter lab chapters
