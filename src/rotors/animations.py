@@ -69,6 +69,7 @@ _SHAPES = {
 _ICON = re.compile(r'<i class="fa fa-([a-z -]+)"></i>')
 _REMOTE_FONT = re.compile(r'<link rel="stylesheet"\s+href="https?://[^"]*font-awesome[^"]*">\s*')
 _STYLE = """<style>
+.animation { max-width: 100%; }
 .animation img { max-width: 100%; height: auto; }
 input[type=range].anim-slider { max-width: 100%; }
 .anim-buttons button svg { width: 14px; height: 14px; vertical-align: middle; fill: currentColor; }
