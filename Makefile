@@ -38,7 +38,9 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/proofs.py
 
 # mutmut keeps its results in mutants/ and re-tests only what changed since the last run;
-# `rm -rf mutants` for a run from scratch (about 10 minutes on 2 cores).
+# `rm -rf mutants` for a run from scratch (70 minutes on 2 busy shared cores, 2026-12-14;
+# a re-run after new tests takes a few minutes). The score is printed per module; below
+# MUTANT_MIN percent killed the target fails.
 mutants: $(STAMP)
 	$(BIN)/python tests/mutation_score.py --retest
 	HYPOTHESIS_PROFILE=mutants $(BIN)/mutmut run --max-children $(MUTANT_JOBS) > mutants.log 2>&1 \
