@@ -307,3 +307,13 @@ def test_conditions_without_relations_and_negative_infinity_are_refused():
         is_identity(a, -sp.oo)
     with pytest.raises(ValueError, match=match("lhs contains an undefined or infinite value: -oo*a")):
         is_identity(-sp.oo * a, a)
+
+
+def test_an_entry_that_is_not_an_expression_is_named():
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # sympy deprecates booleans in a Matrix; the checker refuses them
+        side = sp.Matrix([[a, sp.true]])
+        with pytest.raises(ValueError, match=match("rhs has an entry that is not an expression: True")):
+            is_identity(sp.Matrix([[a, b]]), side)
