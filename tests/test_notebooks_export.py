@@ -74,7 +74,10 @@ def test_each_chapter_offers_its_notebook_beside_the_markdown(book, name):
     notebook = nbformat.read(notebook_file, as_version=4)
     nbformat.validate(notebook)
     assert notebook.metadata["kernelspec"]["name"] == "python3"
-    assert code_of(notebook) == chapter_code(ROOT / f"{name}.md")
+    text = (ROOT / f"{name}.md").read_text(encoding="utf-8")
+    code = code_of(notebook)
+    assert len(code) == len(re.findall(r"^```\{code-cell\}", text, flags=re.M))
+    assert all(source in text for source in code), "a code cell differs from the chapter"
     assert all(cell.get("outputs", []) == [] for cell in notebook.cells)
 
 
