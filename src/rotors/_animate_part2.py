@@ -1,0 +1,375 @@
+r"""Animations of Part II (chapters 6 to 9), re-exported by :mod:`rotors.animations`."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _checks, quaternion
+from ._player import _FONT, _GUIDE, Animation, _axes, _dot_line, _figure, _frame_count, _render, _space_axes
+
+
+# --- chapter 6 -----------------------------------------------------------------------------------
+
+
+def double_cover(axis: ArrayLike = (2.0, 3.0, 6.0), frames: int = 32, fps: float = 8.0) -> Animation:
+    r"""Animate :math:`q(t) = [\cos\tfrac{t}{2}, \mathbf{k}\sin\tfrac{t}{2}]` over two full turns.
+
+    Left: the four components of :math:`q(t)` = :func:`rotors.quaternion.exp` of
+    :math:`[0, \mathbf{k}t/2]` (no sign chosen) for :math:`0 \le t \le 4\pi`, with a cursor
+    and dots at :math:`t_k`. Right, in 3D: the axis :math:`\mathbf{k}` and the body's axes,
+    the columns of :func:`rotors.quaternion.to_matrix` of :math:`q(t_k)`. At
+    :math:`t = 2\pi` the body is back where it began while :math:`q = -1`; both return only
+    at :math:`4\pi` (:prf:ref:`thm-double-cover`). Two panels, 6.2 x 3.0 inches.
+
+    Parameters
+    ----------
+    axis : array_like, shape (3,)
+        The (nonzero) axis of the turn.
+    frames : int
+        Number of frames, 2 to 120 (:math:`t_k = 4\pi k/` ``frames``).
+    fps : float
+        Frames per second when playing.
+
+    Returns
+    -------
+    Animation
+        ``data``: ``t`` (frames,), ``q`` (frames, 4), ``matrix`` (frames, 3, 3), ``k`` (3,).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import animations
+    >>> movie = animations.double_cover(frames=4)
+    >>> np.round(movie.data["q"][:, 0], 12) + 0.0
+    array([ 1.,  0., -1.,  0.])
+    """
+    n = _frame_count(frames)
+    k = _checks.unit_axis(axis)
+    if k.shape != (3,):
+        raise ValueError("axis must be one 3-vector")
+    t = 4.0 * np.pi * np.arange(n) / n
+    q = quaternion.exp(quaternion.pure(k * (t / 2.0)[:, None]))
+    matrix = quaternion.to_matrix(q)
+    fig = _figure(6.2, 3.0)
+    ax = _axes(fig, 1, 2, 1)
+    curve = np.linspace(0.0, 4.0 * np.pi, 241)
+    smooth = quaternion.exp(quaternion.pure(k * (curve / 2.0)[:, None]))
+    for i, name in enumerate("sxyz"):
+        ax.plot(curve, smooth[:, i], color=f"C{i}", lw=1.5, label=f"${name}$")
+    ax.axvline(2.0 * np.pi, color=_GUIDE, lw=0.8, ls="--")
+    ticks = np.arange(0.0, 4.0 * np.pi + 1e-9, np.pi)
+    ax.set_xticks(ticks, ["0", "π", "2π", "3π", "4π"])
+    ax.set_xlim(0.0, 4.0 * np.pi)
+    ax.set_ylim(-1.1, 1.1)
+    ax.set_xlabel("angle turned $t$", fontsize=_FONT)
+    ax.set_title("components of $q(t)$", fontsize=_FONT + 1)
+    ax.legend(loc="lower left", fontsize=_FONT - 1, ncol=4, framealpha=0.9, handlelength=1.2,
+              columnspacing=0.6)
+    (cursor,) = ax.plot([], [], color="0.3", lw=0.9, gid="cursor")
+    (dots,) = ax.plot([], [], "o", color="0.2", ms=4, gid="components")
+    label = ax.text(0.3, 1.0, "", fontsize=_FONT, color="0.2", va="top")
+    body = _space_axes(fig, (1, 2, 2), 1.0, ticks=False)
+    body.set_title("the rotation $R(t)$", fontsize=_FONT + 1)
+    body.plot(*np.stack([-k, k]).T, color=_GUIDE, lw=1.2, ls="--")
+    axes_lines = [_dot_line(body, color, f"body {name}", lw=2.0)
+                  for name, color in zip("xyz", ("C3", "C2", "C0"))]
+
+    def draw(kk: int):
+        cursor.set_data([t[kk], t[kk]], [-1.1, 1.1])
+        dots.set_data(np.full(4, t[kk]), q[kk])
+        label.set_text(f"t = {t[kk] / np.pi:.2f}π, s = {q[kk, 0] + 0.0:+.2f}".replace("-", "−"))
+        for j, line in enumerate(axes_lines):
+            line.set_data_3d(*np.stack([np.zeros(3), matrix[kk][:, j]]).T)
+        return [cursor, dots, label, *axes_lines]
+
+    alt = ("Animation over two full turns: on the left the four components of q(t), cosine "
+           "and sine waves of half the angle, with a cursor moving from 0 to 4 pi; on the "
+           "right a body's three axes turning about a dashed axis. At 2 pi the body is back "
+           "where it started while the scalar part is minus 1.")
+    data = {"t": t, "q": q, "matrix": matrix, "k": k}
+    return _render(fig, draw, n, fps, alt, data, n // 2, [cursor, dots, label, *axes_lines])
+
+
+# --- chapter 7 -----------------------------------------------------------------------------------
+
+
+def gimbal_lock(seq: str = "ZYX", first: float = 0.5, third: float = 0.2,
+                pitches: tuple[float, float] = (np.pi / 2, np.pi / 3), frames: int = 30,
+                fps: float = 8.0) -> Animation:
+    r"""Animate a change of the first Euler angle beside the opposite change of the third.
+
+    For each pitch in ``pitches`` (one 3D panel each) two bodies are turned with
+    :func:`rotors.quaternion.from_euler` and :func:`rotors.quaternion.to_matrix`: one by the
+    angles :math:`(\text{first} + \lambda,\ \beta,\ \text{third})` (solid axes), the other by
+    :math:`(\text{first},\ \beta,\ \text{third} - \lambda)` (dashed), for :math:`\lambda`
+    round a full turn. At :math:`\beta = 90°` in a Tait–Bryan sequence such as ``"ZYX"`` the
+    two motions coincide: two gimbal angles do the same thing and a degree of freedom is lost
+    (:prf:ref:`thm-euler-gimbal-lock`); at another pitch they part. The readout gives the
+    largest difference of the two matrices. Two panels, 6.2 x 3.2 inches.
+
+    Parameters
+    ----------
+    seq : str
+        Euler sequence, as :func:`rotors.quaternion.from_euler` takes it.
+    first, third : float
+        The first and third angles at :math:`\lambda = 0`, radians.
+    pitches : tuple of two floats
+        The middle angle :math:`\beta` of each panel, radians.
+    frames : int
+        Number of frames, 2 to 120 (:math:`\lambda_k = 2\pi k/` ``frames``).
+    fps : float
+        Frames per second when playing.
+
+    Returns
+    -------
+    Animation
+        ``data``: ``lam`` (frames,), ``first_moves`` and ``third_moves`` (2, frames, 3, 3),
+        the matrices per pitch, and ``gap`` (2, frames), their largest entrywise difference.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import animations
+    >>> movie = animations.gimbal_lock(frames=4)
+    >>> bool(movie.data["gap"][0].max() < 1e-12), bool(movie.data["gap"][1].max() > 0.5)
+    (True, True)
+    """
+    n = _frame_count(frames)
+    if len(pitches) != 2:
+        raise ValueError(f"pitches must hold two angles, got {len(pitches)}")
+    lam = 2.0 * np.pi * np.arange(n) / n
+    first_moves, third_moves = [], []
+    for beta in pitches:
+        ones = np.ones(n)
+        a = quaternion.from_euler(seq, np.stack([first + lam, beta * ones, third * ones], axis=-1))
+        b = quaternion.from_euler(seq, np.stack([first * ones, beta * ones, third - lam], axis=-1))
+        first_moves.append(quaternion.to_matrix(a))
+        third_moves.append(quaternion.to_matrix(b))
+    first_moves, third_moves = np.stack(first_moves), np.stack(third_moves)
+    gap = np.abs(first_moves - third_moves).max(axis=(-2, -1))
+    fig = _figure(6.2, 3.2)
+    moving = []
+    lines = []
+    for p, beta in enumerate(pitches):
+        ax = _space_axes(fig, (1, 2, p + 1), 1.0, ticks=False)
+        ax.set_title(f"middle angle {np.degrees(beta):.0f}°", fontsize=_FONT + 1)
+        pair = []
+        for style, name in (("-", "first"), ("--", "third")):
+            pair.append([_dot_line(ax, color, f"{name} {axis_name}", lw=2.4 if style == "-" else 1.4,
+                                   ls=style, label=(f"{name} angle + λ" if style == "-" else
+                                                    f"{name} angle − λ") if axis_name == "x" else None)
+                         for axis_name, color in zip("xyz", ("C3", "C2", "C0"))])
+        texts = ax.text2D(0.5, 0.0, "", transform=ax.transAxes, ha="center", fontsize=_FONT, color="0.2")
+        ax.legend(loc="upper left", fontsize=_FONT - 1, framealpha=0.9, bbox_to_anchor=(-0.05, 1.0))
+        lines.append((pair, texts))
+        moving += [*pair[0], *pair[1], texts]
+
+    def draw(kk: int):
+        for p, (pair, text) in enumerate(lines):
+            for matrices, trio in ((first_moves, pair[0]), (third_moves, pair[1])):
+                for j, line in enumerate(trio):
+                    line.set_data_3d(*np.stack([np.zeros(3), matrices[p, kk][:, j]]).T)
+            text.set_text(f"λ = {np.degrees(lam[kk]):.0f}°, largest gap {gap[p, kk]:.1e}")
+        return moving
+
+    alt = ("Animation in two 3D panels. In each, two bodies' axes turn as the first Euler angle "
+           "grows and, for the other body, the third angle shrinks. In the left panel, at a "
+           "middle angle of 90 degrees, the solid and dashed axes move together exactly; in "
+           "the right panel, at 60 degrees, they move apart.")
+    data = {"lam": lam, "first_moves": first_moves, "third_moves": third_moves, "gap": gap}
+    return _render(fig, draw, n, fps, alt, data, n // 8, moving)
+
+
+# --- chapter 8 -----------------------------------------------------------------------------------
+
+
+def interpolation_race(q0: ArrayLike, q1: ArrayLike, frames: int = 31, fps: float = 8.0) -> Animation:
+    r"""Animate lerp, nlerp and slerp from ``q0`` to ``q1`` as :math:`t` runs from 0 to 1.
+
+    Drawn in the plane of :math:`\mathbb{R}^4` that holds both unit quaternions (basis
+    :math:`q_0` and :math:`e_1 \propto q_1 - (q_0\cdot q_1)\,q_0`): the unit circle, the chord,
+    and one moving point per method: lerp :math:`(1-t)q_0 + tq_1` on the chord (orange
+    square), nlerp, the same point pushed out by :func:`rotors.quaternion.normalize` (green
+    circle), and :func:`rotors.quaternion.slerp` (blue dot). The readout gives the angle
+    turned so far, :func:`rotors.quaternion.angle_between` ``(q0, .)``: slerp's grows at a
+    constant rate, nlerp's (and lerp's, the same rotation) slowly at the ends and fast in the
+    middle. One panel, 4.4 x 3.6 inches.
+
+    Parameters
+    ----------
+    q0, q1 : array_like, shape (4,)
+        Unit quaternions, not parallel.
+    frames : int
+        Number of frames, 2 to 120 (:math:`t_k = k/(` ``frames`` :math:`- 1)`).
+    fps : float
+        Frames per second when playing.
+
+    Returns
+    -------
+    Animation
+        ``data``: ``t`` (frames,), ``lerp``, ``nlerp`` and ``slerp`` (frames, 4), ``turned``
+        (3, frames), the angle from ``q0`` in that order, and ``plane`` (2, 4).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import animations, quaternion as qt
+    >>> movie = animations.interpolation_race([1.0, 0, 0, 0], qt.from_axis_angle([0, 0, 1.0], 2.0),
+    ...                                       frames=5)
+    >>> np.round(np.degrees(movie.data["turned"]), 3)  # lerp, nlerp, slerp
+    array([[  0.   ,  26.74 ,  57.296,  87.851, 114.592],
+           [  0.   ,  26.74 ,  57.296,  87.851, 114.592],
+           [  0.   ,  28.648,  57.296,  85.944, 114.592]])
+    """
+    n = _frame_count(frames)
+    a = _checks.quaternion(q0, "q0")
+    b = _checks.quaternion(q1, "q1")
+    if a.shape != (4,) or b.shape != (4,):
+        raise ValueError("q0 and q1 must each be one quaternion")
+    if abs(np.linalg.norm(a) - 1.0) > 1e-9 or abs(np.linalg.norm(b) - 1.0) > 1e-9:
+        raise ValueError("q0 and q1 must be unit quaternions")
+    if b @ a < 0.0:
+        b = -b  # the short path, as slerp takes it
+    e1 = b - (a @ b) * a
+    if np.linalg.norm(e1) < 1e-9:
+        raise ValueError("q0 and q1 must not be parallel: they span no plane")
+    e1 = e1 / np.linalg.norm(e1)
+    t = np.linspace(0.0, 1.0, n)
+    chord = (1.0 - t)[:, None] * a + t[:, None] * b
+    paths = {"lerp": chord, "nlerp": quaternion.normalize(chord), "slerp": quaternion.slerp(a, b, t)}
+    turned = np.stack([quaternion.angle_between(a, path) for path in paths.values()])
+    plane = np.stack([a, e1])
+    fig = _figure(4.4, 3.6)
+    ax = _axes(fig)
+    ring = np.linspace(0.0, 2.0 * np.pi, 241)
+    ax.plot(np.cos(ring), np.sin(ring), color=_GUIDE, lw=1.0)
+    ax.plot([1.0, b @ a], [0.0, b @ e1], color="C1", lw=0.8)
+    ax.annotate("$q_0$", (1.0, 0.0), xytext=(6, -12), textcoords="offset points", fontsize=_FONT + 1)
+    ax.annotate("$q_1$", (b @ a, b @ e1), xytext=(-6, 8), textcoords="offset points", fontsize=_FONT + 1)
+    ax.set_aspect("equal")
+    ax.set_xlim(min(-0.3, b @ a - 0.3), 1.3)
+    ax.set_ylim(-0.6, 1.2)
+    ax.set_xlabel(r"component along $q_0$", fontsize=_FONT)
+    ax.set_ylabel(r"component along $e_1$", fontsize=_FONT)
+    ax.set_title("lerp, nlerp and slerp in step", fontsize=_FONT + 1)
+    styles = {"lerp": ("s", "C1", 7, "none"), "nlerp": ("o", "C2", 9, "none"), "slerp": ("o", "C0", 5, None)}
+    points = {}
+    for name, (marker, color, size, face) in styles.items():
+        (points[name],) = ax.plot([], [], marker, color=color, ms=size, mfc=face or color, mew=1.5,
+                                  label=name, gid=name)
+    label = ax.text(min(-0.3, b @ a - 0.3) + 0.05, -0.55, "", fontsize=_FONT, color="0.2", va="bottom")
+    ax.legend(loc="center left", fontsize=_FONT - 1, framealpha=0.9)
+    coords = {name: path @ plane.T for name, path in paths.items()}
+
+    def draw(kk: int):
+        for name, line in points.items():
+            line.set_data([coords[name][kk, 0]], [coords[name][kk, 1]])
+        label.set_text(f"t = {t[kk]:.2f}: turned {np.degrees(turned[1, kk]):.0f}° (nlerp),\n"
+                       f"{np.degrees(turned[2, kk]):.0f}° (slerp) of {np.degrees(turned[2, -1]):.0f}°")
+        return [*points.values(), label]
+
+    alt = ("Animation in the plane of the two keys: an arc of the unit circle and its chord "
+           "from q0 to q1; an orange square slides along the chord at constant speed, a green "
+           "circle, its projection onto the arc, lags near the ends and hurries in the middle, "
+           "and a blue dot moves along the arc at constant speed.")
+    data = {"t": t, **paths, "turned": turned, "plane": plane}
+    return _render(fig, draw, n, fps, alt, data, n // 3, [*points.values(), label])
+
+
+# --- chapter 9 -----------------------------------------------------------------------------------
+
+
+def gyro_drift(rate: ArrayLike = (0.3, 0.2, 1.0), dt: float = 0.2, frames: int = 30,
+               fps: float = 8.0) -> Animation:
+    r"""Animate a body integrated from a constant gyro reading by Euler and exponential steps.
+
+    From :math:`q_0 = 1`, each frame takes one step of :math:`\dot q = \tfrac12 q\,[0,
+    \boldsymbol{\omega}]` with the body rate ``rate`` over ``dt`` seconds: the Euler step
+    :math:`q_{k+1} = q_k\,[1, \boldsymbol{\omega}\Delta t/2]` and the exponential step
+    :math:`q_{k+1} = q_k\,e^{[0, \boldsymbol{\omega}\Delta t/2]}`, both with
+    :func:`rotors.quaternion.mul` (and :func:`rotors.quaternion.exp`), neither renormalised.
+    In 3D, the body's axes are drawn as :math:`q\,\mathbf{e}_j\,q^{*}`, the sandwich with the
+    conjugate, for both (exponential solid, Euler dashed): the Euler step's :math:`|q|` grows
+    by :math:`\sqrt{1 + |\boldsymbol{\omega}\Delta t/2|^2}` a step, so its axes grow by
+    :math:`|q|^2`; the readout gives both norms. One 3D panel, 4.0 x 3.8 inches.
+
+    Parameters
+    ----------
+    rate : array_like, shape (3,)
+        The constant body angular velocity, rad/s.
+    dt : float
+        The step, seconds (positive).
+    frames : int
+        Number of frames, 2 to 120 (frame :math:`k` shows :math:`q_k`).
+    fps : float
+        Frames per second when playing.
+
+    Returns
+    -------
+    Animation
+        ``data``: ``euler`` and ``exponential`` (frames, 4), the attitudes, and ``axes_euler``
+        and ``axes_exponential`` (frames, 3, 3), the drawn axes :math:`q\,\mathbf{e}_j\,q^{*}`
+        as columns.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotors import animations, quaternion as qt
+    >>> movie = animations.gyro_drift((0.0, 0.0, 1.0), 0.2, frames=3)
+    >>> np.round(qt.norm(movie.data["euler"]), 6), np.round(qt.norm(movie.data["exponential"]), 12)
+    (array([1.      , 1.004988, 1.01    ]), array([1., 1., 1.]))
+    """
+    n = _frame_count(frames)
+    omega = _checks.vector(rate, "rate")
+    if omega.shape != (3,):
+        raise ValueError("rate must be one 3-vector")
+    step = float(_checks.finite(dt, "dt"))
+    if step <= 0.0:
+        raise ValueError(f"dt must be positive, got {step}")
+    half = omega * step / 2.0
+    euler_factor = np.concatenate([[1.0], half])
+    exp_factor = quaternion.exp(quaternion.pure(half))
+    euler = np.empty((n, 4))
+    exponential = np.empty((n, 4))
+    euler[0] = exponential[0] = [1.0, 0.0, 0.0, 0.0]
+    for k in range(1, n):  # a recurrence: each step starts from the last
+        euler[k] = quaternion.mul(euler[k - 1], euler_factor)
+        exponential[k] = quaternion.mul(exponential[k - 1], exp_factor)
+    basis = quaternion.pure(np.eye(3))
+
+    def sandwich_axes(q: np.ndarray) -> np.ndarray:
+        turned = quaternion.mul(quaternion.mul(q[:, None, :], basis), quaternion.conj(q)[:, None, :])
+        return np.swapaxes(turned[..., 1:], -1, -2)  # columns: the turned x, y, z
+
+    axes_euler, axes_exponential = sandwich_axes(euler), sandwich_axes(exponential)
+    limit = 1.05 * max(1.0, float(np.abs(axes_euler).max()))
+    fig = _figure(4.0, 3.8)
+    ax = _space_axes(fig, (), limit, ticks=False)
+    ax.set_title("Integrating a constant rate, not renormalised", fontsize=_FONT + 1)
+    k_axis = omega / np.linalg.norm(omega) if np.linalg.norm(omega) > 0 else np.zeros(3)
+    ax.plot(*np.stack([-limit * k_axis, limit * k_axis]).T, color=_GUIDE, lw=1.0, ls=":",
+            label=r"rate axis $\boldsymbol{\omega}$")
+    colors = ("C3", "C2", "C0")
+    solid = [_dot_line(ax, c, f"exponential {a}", "exponential step" if a == "x" else None)
+             for a, c in zip("xyz", colors)]
+    dashed = [_dot_line(ax, c, f"euler {a}", "Euler step" if a == "x" else None, lw=1.4, ls="--")
+              for a, c in zip("xyz", colors)]
+    label = ax.text2D(0.5, 0.0, "", transform=ax.transAxes, ha="center", fontsize=_FONT, color="0.2")
+    ax.legend(loc="upper left", fontsize=_FONT - 1, framealpha=0.9, bbox_to_anchor=(-0.05, 1.0))
+
+    def draw(kk: int):
+        for lines, axes in ((solid, axes_exponential), (dashed, axes_euler)):
+            for j, line in enumerate(lines):
+                line.set_data_3d(*np.stack([np.zeros(3), axes[kk][:, j]]).T)
+        label.set_text(f"step {kk}: |q| = {quaternion.norm(exponential[kk]):.4f} (exponential), "
+                       f"{quaternion.norm(euler[kk]):.4f} (Euler)")
+        return [*solid, *dashed, label]
+
+    alt = ("Animation in 3D: two copies of a body's three axes turn together about a dotted "
+           "rate axis, one step a frame; the solid axes, integrated by exponential steps, keep "
+           "their length, while the dashed axes, integrated by Euler steps and not "
+           "renormalised, grow longer from frame to frame.")
+    data = {"euler": euler, "exponential": exponential, "axes_euler": axes_euler,
+            "axes_exponential": axes_exponential}
+    return _render(fig, draw, n, fps, alt, data, n - 1, [*solid, *dashed, label])
