@@ -90,8 +90,10 @@ def pages_text(pdf: Path) -> list[str]:
 def test_the_pdf_has_every_chapter_in_order(pdf):
     pages = [flat(page) for page in pages_text(pdf)]
     assert len(pages) > 5
-    cover = pages[0]
-    assert "Rotors" in cover
+    assert "Rotors" in pages[0]
+    # the title page and its contents run until the first chapter's body begins
+    body_start = next(i for i, page in enumerate(pages) if "Learning objectives" in page)
+    cover = " ".join(pages[:body_start])
     where = []
     for name in toc_files()[1:]:
         title = title_of(name)
