@@ -98,7 +98,7 @@ def test_the_pdf_has_every_chapter_in_order(pdf):
     for name in toc_files()[1:]:
         title = title_of(name)
         assert title in cover, f"{title!r} missing from the contents"
-        starts = [i for i, page in enumerate(pages[1:], 1) if title in page]
+        starts = [i for i, page in enumerate(pages[body_start:], body_start) if title in page]
         assert starts, f"{title!r} is not in the PDF"
         where.append(starts[0])
     assert where == sorted(where), "chapters out of order"
