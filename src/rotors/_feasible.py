@@ -107,6 +107,8 @@ def _values(func: Callable, point: list) -> list | None:
         values = func(*point)
     except (ZeroDivisionError, ValueError, OverflowError):
         return None
+    except (NameError, TypeError, AttributeError) as exc:  # a function mpmath lacks (a Jacobian's DiracDelta)
+        raise ValueError(f"the identity cannot be evaluated numerically: {exc}") from exc
     flat = [v for row in values for v in row] if values and isinstance(values[0], list) else list(values)
     if any(isinstance(v, mpmath.mpc) and v.imag != 0 for v in flat):
         return None
