@@ -47,7 +47,7 @@ def never(expr, basis) -> bool:
 
 def test_a_component_of_a_unit_vector_beyond_one_has_no_real_point():
     # k_x**2 = 3/2 > 1 = |k|**2: the complex points (k_y**2 + k_z**2 = -1/2) are the only ones,
-    # but on a sphere of radius sqrt(2) the point (sqrt(3/2), 1/2, 0) would be regular and real
+    # but on a sphere of radius sqrt(2) the point (sqrt(3/2), sqrt(1/2), 0) would be regular and real
     with pytest.raises(ValueError, match=match(NO_POINT)):
         is_identity(k[1] ** 2 + k[2] ** 2, -sp.Rational(1, 2), unit=[k], constraints=[k[0] ** 2 - sp.Rational(3, 2)])
 
@@ -77,7 +77,7 @@ def test_a_rational_root_is_checked_against_the_nonnegative_expressions_exactly(
 
 def test_a_badly_scaled_linear_constraint_needs_the_damping():
     # x/2 - 2 = 0 at x = 4, outside the starts: the damped steps (Gram 1/4 + |f|) converge, while
-    # subtracting |f| (>= 1/2 > 1/4 at every start) would step away from the root
+    # subtracting |f| (>= 1 > 1/4 at every start) would step away from the root
     assert is_identity(x, 4, constraints=[x / 2 - 2]) is True
 
 
@@ -135,7 +135,7 @@ def test_redundant_rows_are_tried_in_a_cyclic_order_that_only_runs_forwards():
     # The real points are (+-sqrt 2, +-sqrt 3). Rows 0 and 1 are parallel there, and so are 2 and 3:
     # f1 = f0 (x - y) and f3 = f2 (x - y) lie in the ideal of {f0, f2}, but f0 is not in that of
     # {f1, f2} (x = y = sqrt 3 is a zero of both), f2 not in {f0, f3}, f0 not in {f1, f3}. Only
-    # the order 0, 1, 2, 3 keeps {f0, f2}: no reversed cyclic order does
+    # the orders 0, 1, 2, 3 and 2, 3, 0, 1 keep {f0, f2}: no reversed cyclic order does
     f0, f2 = x**2 - 2, y**2 - 3
     assert is_identity(x**2 + y**2, 5, constraints=[f0, f0 * (x - y), f2, f2 * (x - y)]) is True
 
@@ -152,8 +152,9 @@ def test_a_redundant_constraint_with_a_nonnegative_expression_is_decided_by_the_
 
 
 def test_a_side_undefined_at_the_only_real_point_names_every_point_found():
-    # x**3 + x = x (x**2 + 1) has the single real root 0, the pole of 1/x; Newton's map
-    # x -> 2x**3 / (3x**2 + 1) brings every start there, so all 6 starts count
+    # x**3 + x = x (x**2 + 1) has the single real root 0, the pole of 1/x; a damped step takes x
+    # to x (1 - c), c = (3x**2 + 1)(x**2 + 1) / ((3x**2 + 1)**2 + |x| (x**2 + 1)) in (0, 1], c -> 1
+    # as x -> 0: every start goes there, so all 6 starts count
     with pytest.raises(ValueError, match=match(UNDEFINED.format(count=6))):
         is_identity(1 / x, 1 / x + y * (x**3 + x), constraints=[x**3 + x])
 
