@@ -102,7 +102,7 @@ def require_real_point(
 
 
 def _values(func: Callable, point: list) -> list | None:
-    """``func`` at ``point`` as a list of real mpf, or None at a pole or a complex value."""
+    """``func`` at ``point`` as a list of real mpf, or None at a pole or a complex value; ValueError for a function mpmath lacks."""
     try:
         values = func(*point)
     except (ZeroDivisionError, ValueError, OverflowError):
