@@ -203,6 +203,16 @@ def test_the_refusal_names_the_denominator_in_the_callers_symbols():
         is_identity((1 - sp.cos(x) ** 2 - sp.sin(x) ** 2) / ZERO_ON_THE_CIRCLE, -1)
 
 
+def test_a_constraint_that_is_zero_everywhere_adds_nothing():
+    """0 = 0 (or x - x, or a numerator that expands to 0) holds at every point: it is no contradiction."""
+    assert is_identity(x, x, constraints=[0])
+    assert is_identity(x**2, x, constraints=[sp.Integer(0), x - 1])
+    assert is_identity(x**2, x, constraints=[(x + 1) ** 2 - x**2 - 2 * x - 1, x - 1])
+    assert not is_identity(x**2, x, constraints=[0])
+    with pytest.raises(ValueError, match="contradict"):
+        is_identity(x, x, constraints=[0, 1])
+
+
 def test_the_denominator_is_zero_only_with_the_constraint():
     """1/(k.k - 1) is defined for a free k: then it is an ordinary rational function."""
     assert is_identity(1 / (k.dot(k) - 1), (k.dot(k) + 1) / (k.dot(k) ** 2 - 1))

@@ -47,7 +47,9 @@ class Relations:
         self.add(comps[0], comps[1:], sum(c**2 for c in comps) - 1)  # pragma: no mutate -- any component may lead: the order of the variables changes no normal form's zero
 
     def constraint(self, poly: sp.Expr) -> None:
-        """A caller's relation ``poly = 0``, with no designated leading variable."""
+        """A caller's relation ``poly = 0``, with no designated leading variable (0 = 0 adds none)."""
+        if poly == 0:  # x - x, or a numerator that expands to 0: true everywhere, not a contradiction
+            return
         self.polys.append(poly)
         self.trailing.extend(sorted(poly.free_symbols, key=str))
         self._basis = self._own = None
