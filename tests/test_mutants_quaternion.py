@@ -8,10 +8,13 @@ reference, so that it stays valid however the module is written inside.
 from __future__ import annotations
 
 import math
+import tracemalloc
 
 import numpy as np
 import pytest
+from scipy.spatial.transform import Rotation
 
+from rotors import _blocks
 from rotors import quaternion as qt
 
 from . import oracles
@@ -230,3 +233,59 @@ def test_the_edge_of_the_safe_range_keeps_tiny_vectors_exact(v_scale):
         ref = oracles.sandwich(q, v)
         for out in (qt.rotate(q, v), qt.rotate([q, q], [v, v])[0], qt.rotate(q, [v, v])[0]):
             assert oracles.ulp_error(out, ref, math.hypot(*v)) <= 4, (q, out)
+
+
+# --- the batch paths: results written in place, no temporary arrays ----------------------------
+# rotate and to_matrix on a batch run their formula through a kernel that writes every value
+# through out= into the result or into _SCRATCH scratch rows one block long (to_matrix also
+# assembles each block in a 9-row buffer); one quaternion on many vectors is one BLAS product a
+# block, checked by a sum. A block-long temporary (64 KiB) anywhere on these paths is a pass over
+# memory more for every block: the peak of what one call allocates, beyond its result, says so.
+
+SLACK = 16 * 1024  # the Python objects of a call; a block-long temporary is 4 times this
+BLOCK_BYTES = 8 * _blocks.BLOCK_ROWS
+
+
+def _allocated_beyond_the_result(call):
+    """Return the result of ``call()`` and the most bytes it held at once besides the result."""
+    call()  # a first call may fill numpy's caches
+    tracing = tracemalloc.is_tracing()
+    if not tracing:
+        tracemalloc.start()
+    try:
+        tracemalloc.reset_peak()
+        before, _ = tracemalloc.get_traced_memory()
+        out = call()
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        if not tracing:
+            tracemalloc.stop()
+    return out, peak - before - out.nbytes
+
+
+def test_a_batch_of_rotations_allocates_only_its_result_and_the_scratch_rows():
+    n = 2 * _blocks.BLOCK_ROWS + 5  # two full blocks and a short one
+    local = np.random.default_rng(20)
+    q, v = local.normal(size=(n, 4)), local.normal(size=(n, 3))
+    out, extra = _allocated_beyond_the_result(lambda: qt.rotate(q, v))
+    assert extra <= qt._SCRATCH * BLOCK_BYTES + SLACK, extra / BLOCK_BYTES
+    ref = Rotation.from_quat(q[:, [1, 2, 3, 0]]).apply(v)
+    np.testing.assert_allclose(out, ref, rtol=0, atol=1e-14 * np.abs(v).max())
+
+
+def test_a_batch_of_matrices_allocates_only_its_result_the_scratch_and_one_block_buffer():
+    n = 2 * _blocks.BLOCK_ROWS + 5
+    q = np.random.default_rng(21).normal(size=(n, 4))
+    out, extra = _allocated_beyond_the_result(lambda: qt.to_matrix(q))
+    assert extra <= (qt._SCRATCH + 9) * BLOCK_BYTES + SLACK, extra / BLOCK_BYTES
+    np.testing.assert_allclose(out, Rotation.from_quat(q[:, [1, 2, 3, 0]]).as_matrix(), rtol=0, atol=1e-15)
+
+
+def test_one_quaternion_on_many_vectors_allocates_only_the_result():
+    """The product's finiteness is read from one sum a block, not from an array of n flags."""
+    n = 2 * qt._PRODUCT_COLUMNS + 5
+    local = np.random.default_rng(22)
+    q, v = local.normal(size=4), local.normal(size=(n, 3))
+    out, extra = _allocated_beyond_the_result(lambda: qt.rotate(q, v))
+    assert extra <= SLACK, extra
+    np.testing.assert_allclose(out, Rotation.from_quat(q[[1, 2, 3, 0]]).apply(v), rtol=0, atol=1e-14 * np.abs(v).max())

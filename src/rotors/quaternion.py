@@ -232,7 +232,7 @@ def _kernel_rows(kernel: _Kernel, width: int, rows: list[FloatArray]) -> tuple[F
     n = rows[0].shape[0]
     size = min(n, _blocks.BLOCK_ROWS)
     out = np.empty((n, width))
-    buffer = None if width <= _DIRECT_WIDTH else np.empty((width, size))
+    buffer = None if width <= _DIRECT_WIDTH else np.empty((width, size))  # pragma: no mutate -- without the buffer a matrix is only slower (the same bits); with one a rotation allocates it (tested)
     scratch = np.empty((_SCRATCH, size))
     finite = True
     with np.errstate(all="ignore"):
@@ -383,7 +383,7 @@ def _matrix_into(out: FloatArray, scratch: FloatArray, s: FloatArray, x: FloatAr
                  z: FloatArray) -> bool:
     # _matrix, operation for operation in the same order (so the same bits), into out.
     mul, add, sub = np.multiply, np.add, np.subtract
-    n2, fx, fy, fz, xx, yy, zz, e = scratch[:8]
+    n2, fx, fy, fz, xx, yy, zz, e = scratch[:8]  # pragma: no mutate -- scratch has _SCRATCH = 8 rows: [:9] is the same slice
     mul(s, s, out=n2), mul(x, x, out=e), add(n2, e, out=n2)
     mul(y, y, out=e), add(n2, e, out=n2), mul(z, z, out=e), add(n2, e, out=n2)
     guarded = _guarded(n2)
