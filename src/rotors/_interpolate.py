@@ -314,7 +314,7 @@ def _slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike, *, short: bool) -> FloatA
     tt = _checks.finite(t, "t")
     shape = _checks.batch_shape(a.shape[:-1], tt.shape, names="q0, q1 and t")
     if short:
-        flip = np.einsum("...i,...i->...", a, b) < 0.0
+        flip = np.einsum("...i,...i->...", a, b) < 0.0  # pragma: no mutate -- einsum takes any letter
         b = np.where(flip[..., None], -b, b)
     omega = 2.0 * np.arctan2(_checks.lengths(b - a), _checks.lengths(b + a))
     rest = 1.0 - tt
