@@ -102,3 +102,23 @@ def test_three_keys_have_shoemakes_inner_control_point():
     np.testing.assert_allclose(controls[1], a1, atol=1e-15)
     np.testing.assert_array_equal(controls[[0, 2]], aligned[[0, 2]])
     assert np.abs(controls[1] - aligned[1]).max() > 0.01  # a real control point, not the key
+
+
+def test_piecewise_slerp_is_continuous_at_keys_a_half_turn_apart():
+    """Successive keys orthogonal to rounding (q_i . q_(i+1) about +-1e-17, ends a half turn apart):
+    each segment runs between the keys as aligned, whatever sign a second dot product of them
+    rounds to, so the curve arrives at every key where the next segment leaves from."""
+    local = np.random.default_rng(7)
+    keys = [local.normal(size=4)]
+    for _ in range(199):
+        u = keys[-1] / np.linalg.norm(keys[-1])
+        nxt = local.normal(size=4)
+        keys.append(nxt - (nxt @ u) * u)  # orthogonal to the previous key, to rounding
+    keys = np.array(keys)
+    inner = np.arange(1.0, len(keys) - 1)
+    arrive = qt.piecewise_slerp(keys, inner - 1e-9)
+    leave = qt.piecewise_slerp(keys, inner)
+    assert np.abs(arrive - leave).max() < 1e-8
+    # and the last segment ends on the last key as aligned: +-, continuing the curve
+    np.testing.assert_allclose(qt.piecewise_slerp(keys, len(keys) - 1 - 1e-9), qt.piecewise_slerp(keys, len(keys) - 1),
+                               rtol=0, atol=1e-8)

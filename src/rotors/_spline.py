@@ -202,7 +202,7 @@ def piecewise_slerp(keys: ArrayLike, t: ArrayLike) -> np.ndarray:
     if np.any((tt < 0.0) | (tt > last)):
         raise ValueError(f"t must lie in [0, {last}] (one unit per segment between {last + 1} keys)")
     i = np.minimum(np.floor(tt).astype(np.intp), last - 1)
-    return _slerp(q[i], q[i + 1], tt - i, short=False)  # aligned keys: already the short path
+    return _slerp(q[i], q[i + 1], tt - i, short=False)  # aligned keys: already the short path  # pragma: no mutate -- short=None is falsy, the same as False
 
 
 def body_rates(q: ArrayLike, dt: float) -> np.ndarray:
