@@ -215,3 +215,19 @@ def test_matrix_measures_and_repairs_work_in_float64_whatever_the_input_type():
     G = compare.gram_schmidt(M32)
     assert G.dtype == np.float64
     np.testing.assert_array_equal(G, compare.gram_schmidt(M64))
+
+
+@pytest.mark.parametrize("f", [compare.orthogonality_error, compare.gram_schmidt, compare.nearest_rotation],
+                         ids=["orthogonality_error", "gram_schmidt", "nearest_rotation"])
+@pytest.mark.parametrize(
+    "R, message",
+    [
+        (np.where(np.eye(3) > 0, np.nan, 0.0), r"^R contains NaN or infinity$"),
+        (np.stack([np.eye(3), np.full((3, 3), -np.inf)]), r"^R contains NaN or infinity$"),
+        ([["1", "0", "0"]] * 3, r"^R must be real numbers, got \[\['1', '0', '0'\], "),
+        (np.eye(4), r"^R must have shape \(\.\.\., 3, 3\), got shape \(4, 4\)$"),
+    ],
+)
+def test_matrix_measures_and_repairs_name_R_in_their_errors(f, R, message):
+    with pytest.raises(ValueError, match=message):
+        f(R)
