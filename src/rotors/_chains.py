@@ -138,7 +138,7 @@ def _decimal_chain(f: np.ndarray, kind: str, every: int) -> np.ndarray:
     import decimal
 
     D = decimal.Decimal
-    with decimal.localcontext(decimal.Context(prec=40)):
+    with decimal.localcontext(decimal.Context(prec=40)):  # pragma: no mutate -- 41 digits can only be nearer the exact product (28, too few, fails the tests)
         if kind == "quaternion":
             rows = [[D(v) for v in row] for row in f.tolist()]
             p = [D(1), D(0), D(0), D(0)]

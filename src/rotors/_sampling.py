@@ -37,7 +37,7 @@ class _Printer(MpmathPrinter):
         self._names = names
 
     def _print_Symbol(self, expr: sp.Symbol) -> str:
-        return self._names[expr] if expr in self._names else super()._print_Symbol(expr)
+        return self._names[expr] if expr in self._names else super()._print_Symbol(expr)  # pragma: no mutate -- every Symbol printed is an argument, so named (cse's are Dummies, the sides hold no bound symbols): the fallback is never reached
 
     def _print_Dummy(self, expr: sp.Dummy) -> str:
         return self._names[expr] if expr in self._names else super()._print_Dummy(expr)
@@ -50,7 +50,7 @@ def _shared_subtrees(exprs: list[sp.Expr]) -> tuple[list[tuple[sp.Symbol, sp.Exp
     common parts of sums and products cost more time than it saved on the book's identities.
     The values computed are the same either way.
     """
-    return tree_cse(list(exprs), sp.numbered_symbols(cls=sp.Dummy), opt_subs={}, order="none")
+    return tree_cse(list(exprs), sp.numbered_symbols(cls=sp.Dummy), opt_subs={}, order="none")  # pragma: no mutate -- opt_subs=None means {}; another order or symbol class shares the same subtrees (sides hold only Dummies)
 
 
 def _numerically_equal(
