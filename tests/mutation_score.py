@@ -10,7 +10,12 @@ Usage: python tests/mutation_score.py [--min PERCENT]   (exit status 1 below PER
 
 mutmut keeps every verdict between runs and tests only new or changed mutants, so a survivor
 that a new test now kills would stay "survived"; `make mutants` therefore marks the survivors
-of the last run as not checked before it runs mutmut again.
+of the last run as not checked before it runs mutmut again. It also deletes mutmut's map from
+functions to the tests that call them (mutants/mutmut-stats.json): mutmut extends that map
+only with the tests that are new since it was made, so a function added or moved later (a
+helper split out of a tested function, a new private module) is mapped to the new tests alone,
+and its mutants "survive" tests that kill them but are never run on them. Without the file
+mutmut maps every test afresh (a few minutes); the verdicts of killed mutants are kept.
 """
 
 from __future__ import annotations
@@ -37,7 +42,8 @@ def scores(mutants: Path) -> dict[str, Counter]:
 
 
 def retest(mutants: Path) -> int:
-    """Mark every mutant that was not killed as not checked, so that mutmut tests it again."""
+    """Mark every mutant that was not killed as not checked, and drop the stale test map (see above)."""
+    (mutants / "mutmut-stats.json").unlink(missing_ok=True)
     count = 0
     for meta in sorted((mutants / "src").rglob("*.py.meta")):
         data = json.loads(meta.read_text())
