@@ -75,7 +75,8 @@ def test_log_has_no_negative_zero():
         (([1.0, 0.0, 0.0], ONE, 0.5), r"^q0 must have shape \(\.\.\., 4\), got shape \(3,\)$"),
         ((ONE, ONE, [0.0, np.nan]), r"^t contains NaN or infinity$"),
         ((ONE, ONE, "x"), r"^t must be real numbers, got 'x'$"),
-        ((np.ones((2, 4)), np.ones((3, 4)), 0.5), r"^the leading shapes of q0 and q1 do not broadcast: \(2,\), \(3,\)$"),
+        ((np.ones((2, 4)), np.ones((3, 4)), 0.5),
+         r"^the leading shapes of q0 and q1 do not broadcast: \(2,\), \(3,\)$"),
         ((np.ones((2, 4)), ONE, np.zeros(3)),
          r"^the leading shapes of q0, q1 and t do not broadcast: \(2,\), \(3,\)$"),
         ((np.ones((2, 1, 4)), ONE, np.zeros(3)), None),  # (2, 1) and (3,) broadcast: no error
