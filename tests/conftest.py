@@ -74,6 +74,17 @@ def book(tmp_path_factory: pytest.TempPathFactory) -> Book:
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
     """Under mutmut (`make mutants`), leave out the chapter-rule tests: they read the chapters'
     text and never call the package, so they cannot kill a mutant, and a chapter being written
-    on another branch must not stop the mutation run."""
+    on another branch must not stop the mutation run.
+
+    mutmut's copies of a mutated function (``x_f__mutmut_1``, ..., ``x_f__mutmut_orig``) carry
+    its docstring, and pytest would collect each as one more doctest of ``f`` (run through the
+    trampoline, they test the same thing as ``f``'s own): those copies are left out always (the
+    names exist only in mutmut's tree), which makes a checker mutant's tests 20 s shorter."""
+    items[:] = [item for item in items if not is_mutant_copy(item.name)]
     if "MUTANT_UNDER_TEST" in os.environ:
         items[:] = [item for item in items if item.path.name != "test_chapters.py"]
+
+
+def is_mutant_copy(name: str) -> bool:
+    """Whether a test or doctest name is that of one of mutmut's copies of a function."""
+    return "__mutmut_" in name

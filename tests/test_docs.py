@@ -13,7 +13,7 @@ import pytest
 
 import rotors
 
-from .conftest import ROOT, makefile_build_flags
+from .conftest import ROOT, is_mutant_copy, makefile_build_flags
 
 #: The only doctest option anywhere: line breaks in long arrays may differ. No NUMBER (it lets
 #: wrong digits, -0. and errors of a few percent pass) and no ELLIPSIS (it hides output).
@@ -41,6 +41,7 @@ def test_examples_give_the_outputs_they_show(name):
 def test_docstring_examples_are_exact(module):
     """Run each module's doctests with no option beyond whitespace, whatever pytest's config says."""
     tests = doctest.DocTestFinder().find(importlib.import_module(module))
+    tests = [test for test in tests if not is_mutant_copy(test.name)]  # (see conftest.py)
     problems = [f for test in tests for f in failures(test)]
     assert problems == []
 
