@@ -101,7 +101,7 @@ def _sequence(seq: object) -> tuple[tuple[int, int, int], bool]:
             "seq must be three letters from 'xyz' (extrinsic) or 'XYZ' (intrinsic), one case, "
             f"no two consecutive letters equal (such as 'xyz', 'ZYX', 'zxz'), got {seq!r}"
         )
-    axes = tuple(_AXES.index(ch) for ch in seq.lower())
+    axes = tuple(_AXES.index(ch) for ch in seq.lower())  # pragma: no mutate -- the letters of 'xyz' are distinct: rindex is index
     return axes, seq.isupper()  # type: ignore[return-value]
 
 
@@ -125,9 +125,9 @@ def _sparse_product(p: tuple, q: tuple) -> tuple:
                 continue
             term = p[a] * q[b]
             if total is None:
-                total = term if sign > 0 else -term
+                total = term if sign > 0 else -term  # pragma: no mutate -- sign is +1 or -1, never 0: >= 0 is > 0
             else:
-                total = total + term if sign > 0 else total - term
+                total = total + term if sign > 0 else total - term  # pragma: no mutate -- sign is +1 or -1, never 0: >= 0 is > 0
         out.append(total)
     return tuple(out)
 

@@ -387,7 +387,7 @@ def angle_between(p: ArrayLike, q: ArrayLike) -> FloatArray:
     sb, xb, yb, zb = np.moveaxis(b, -1, 0)
     # One order of the four products in every layout, so a batch gives the bits of a loop.
     dot = sa * sb + xa * xb + ya * yb + za * zb
-    d = b - np.where((dot < 0.0)[..., None], -a, a)  # q -+ p: exact for nearly equal rotations
+    d = b - np.where((dot < 0.0)[..., None], -a, a)  # q -+ p: exact for nearly equal rotations  # pragma: no mutate -- at p.q = 0 the angle is 2 atan2(|w|, 0) = pi with q - p and q + p alike
     ds, dx, dy, dz = np.moveaxis(d, -1, 0)
     # vec(p* d) = s_p d_u - d_s u_p - u_p x d_u
     wx = sa * dx - ds * xa - (ya * dz - za * dy)

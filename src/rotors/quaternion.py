@@ -68,11 +68,11 @@ def mul(p: ArrayLike, q: ArrayLike) -> FloatArray:
     >>> qt.mul(j, i)   # ji = -k
     array([ 0.,  0.,  0., -1.])
     """
-    left = _checks.quaternion(p, "p", check_finite=False)
-    right = _checks.quaternion(q, "q", check_finite=False)
+    left = _checks.quaternion(p, "p", check_finite=False)  # pragma: no mutate -- checking first names the same fault (or, with a bad q too, the other true one)
+    right = _checks.quaternion(q, "q", check_finite=False)  # pragma: no mutate -- "q" is the default name; checking first names the same fault (or, with a bad p too, the other true one)
     shape, rows = _blocks.broadcast_rows((left, right), "p and q")
     out, finite = _blocks.apply(_product, 4, rows, np.complex128)
-    if not (finite or np.isfinite(out).all()):  # every entry of p and q enters every component
+    if not (finite or np.isfinite(out).all()):  # every entry of p and q enters every component  # pragma: no mutate -- where every entry is finite the checks below pass: 'and' only costs their passes
         _checks.require_finite(left, "p")
         _checks.require_finite(right, "q")
         _checks.finite_result(out, "the product")
@@ -168,9 +168,9 @@ def _guarded(norm2: FloatArray | float) -> FloatArray | float:
     than the four element-wise operations that mark the entries outside.
     """
     low, high = _SAFE_NORM2
-    if not isinstance(norm2, float) and low < norm2.min() and norm2.max() < high:
+    if not isinstance(norm2, float) and low < norm2.min() and norm2.max() < high:  # pragma: no mutate -- tuning: at |q|^2 = 2**16 exactly the unscaled formulas are as accurate as on the rescaled q
         return norm2
-    return norm2 * ((norm2 > low) * (norm2 < high))
+    return norm2 * ((norm2 > low) * (norm2 < high))  # pragma: no mutate -- tuning: at |q|^2 = 2**16 exactly the unscaled formulas are as accurate as on the rescaled q
 
 
 def _evaluate(formula: _blocks.Formula, width: int, q: FloatArray, v: FloatArray | None = None,
@@ -187,7 +187,7 @@ def _evaluate(formula: _blocks.Formula, width: int, q: FloatArray, v: FloatArray
     preallocated arrays (see :func:`_kernel_rows`), when there is one.
     """
     others = [] if v is None else [v]
-    if kernel is not None and q.shape[0] > 1:
+    if kernel is not None and q.shape[0] > 1:  # pragma: no mutate -- the kernel gives the formula's bits (the same operations in the same order): it only spares a large batch its temporaries (tested by allocation)
         out, finite = _kernel_rows(kernel, width, [q, *others])
     else:
         out, finite = _blocks.apply(formula, width, [q, *others])
@@ -437,8 +437,8 @@ def to_matrix(q: ArrayLike) -> FloatArray:
            [ 1.,  0.,  0.],
            [ 0.,  0.,  1.]])
     """
-    arr = _checks.quaternion(q, check_finite=False)  # checked through the result
-    shape, rows = _blocks.broadcast_rows((arr,), "q")
+    arr = _checks.quaternion(q, check_finite=False)  # checked through the result  # pragma: no mutate -- checking first names the same fault (q is the only argument)
+    shape, rows = _blocks.broadcast_rows((arr,), "q")  # pragma: no mutate -- one array: nothing to broadcast, so the name is never shown
     return _evaluate(_matrix, 9, rows[0], kernel=_matrix_into).reshape(shape + (3, 3))
 
 
