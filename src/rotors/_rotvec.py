@@ -19,7 +19,8 @@ from ._checks import FloatArray
 __all__ = ["from_rotvec", "to_rotvec"]
 
 #: Below this ratio |u| / s, atan(x) / x is evaluated by its series 1 - x^2/3 (the next term,
-#: x^4/5 < 2e-33, is far below rounding), so that subnormal |u| keep their relative accuracy.
+#: x^4/5 < 2e-33, is far below rounding; x^2/3 < 3.4e-17 itself is below half an ulp of 1, so
+#: the factor comes out as 2 / s), so that subnormal |u| keep their relative accuracy.
 _SERIES = 1e-8
 
 
@@ -76,11 +77,11 @@ def from_rotvec(r: ArrayLike) -> FloatArray:
     vec = _checks.vector(r, "r")
     theta = _checks.finite_result(_checks.lengths(vec), "the length of r")  # |r| beyond 1.8e308
     half = 0.5 * theta
-    big = theta > 1e-150
+    big = theta > 1e-150  # pragma: no mutate -- at 1e-150 itself sin(theta/2)/theta is 0.5 exactly
     factor = np.sin(half, where=big, out=np.full_like(theta, 0.5))
     np.divide(factor, theta, out=factor, where=big)
     scalar = np.cos(half)  # never exactly 0 for a float angle: no ties for the canonical sign
-    np.negative(factor, out=factor, where=scalar < 0.0)  # the canonical sign, s > 0
+    np.negative(factor, out=factor, where=scalar < 0.0)  # the canonical sign, s > 0  # pragma: no mutate -- cos(half) is never 0: < and <= agree
     q = np.empty(vec.shape[:-1] + (4,))
     q[..., 0] = np.abs(scalar)
     np.multiply(vec, factor[..., None], out=q[..., 1:])
@@ -141,8 +142,8 @@ def to_rotvec(q: ArrayLike) -> FloatArray:
     arr = _checks.canonical_rows(mantissa)
     s, u = arr[..., 0], arr[..., 1:]
     n = _checks.lengths(u)
-    small = n < _SERIES * s
+    small = n < _SERIES * s  # pragma: no mutate -- at a tie n = 1e-8 s both branches are within 2 ulp (a last bit apart)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # in the branch not taken
-        ratio = n / s
-        factor = np.where(small, (2.0 - (2.0 / 3.0) * ratio * ratio) / s, 2.0 * np.arctan2(n, s) / n)
+        ratio = n / s  # pragma: no mutate -- n * s is smaller still (s < 1 here): the x^2 term rounds away either way
+        factor = np.where(small, (2.0 - (2.0 / 3.0) * ratio * ratio) / s, 2.0 * np.arctan2(n, s) / n)  # pragma: no mutate -- c x^2 < 2^-53 for c <= 1: 2 -+ c x^2 rounds to 2 (6 x^2 is killed by a test)
     return u * factor[..., None]
