@@ -44,8 +44,8 @@ def decompose(v: ArrayLike, axis: ArrayLike) -> tuple[NDArray[np.float64], NDArr
     Raises
     ------
     ValueError
-        On a zero axis, NaN or inf, a trailing axis not of length 3, or shapes that do not
-        broadcast.
+        On a zero axis, NaN or inf, a trailing axis not of length 3, shapes that do not
+        broadcast, or a part beyond float64 (``v`` with components near 1e308).
 
     Examples
     --------
@@ -60,7 +60,7 @@ def decompose(v: ArrayLike, axis: ArrayLike) -> tuple[NDArray[np.float64], NDArr
     with np.errstate(over="ignore", invalid="ignore"):  # k . v beyond float64: redone below
         parallel = _parallel(vec, k)
         if np.isfinite(parallel).all():
-            return parallel, vec - parallel
+            return parallel, _checks.finite_result(vec - parallel, "the perpendicular part")
     # Components near 1e308, whose dot product with k overflows although the parts do not: the
     # same on v scaled by a power of two per row (exact), scaled back.
     mantissa, exponent = _checks.row_scaled(vec)
@@ -68,7 +68,8 @@ def decompose(v: ArrayLike, axis: ArrayLike) -> tuple[NDArray[np.float64], NDArr
     with np.errstate(over="ignore"):
         parallel = np.ldexp(part, exponent[..., None])
         perpendicular = np.ldexp(mantissa - part, exponent[..., None])
-    return _checks.finite_result(parallel, "the parallel part"), perpendicular
+    return (_checks.finite_result(parallel, "the parallel part"),
+            _checks.finite_result(perpendicular, "the perpendicular part"))
 
 
 def _parallel(vec: NDArray[np.float64], k: NDArray[np.float64]) -> NDArray[np.float64]:
