@@ -81,7 +81,7 @@ def compose_chain(factors: ArrayLike, kind: str, every: int = 1) -> np.ndarray:
              p20 * m02 + p21 * m12 + p22 * m22)
         if k % every == 0:
             kept.append(p)
-    return np.array(kept).reshape(-1, 3, 3)
+    return np.array(kept).reshape(-1, 3, 3)  # pragma: no mutate -- numpy takes any negative length as -1 (the rest)
 
 
 def _wide_mul(p: np.ndarray, q: np.ndarray) -> np.ndarray:
