@@ -141,7 +141,7 @@ def log(q: ArrayLike) -> FloatArray:
     angle = np.arctan2(n, s)
     real = 0.5 * np.log(s * s + n * n) + exponent * _LN2
     has_axis = n > 0.0
-    factor = np.divide(angle, n, out=np.zeros_like(angle), where=has_axis)
+    factor = np.divide(angle, n, out=np.zeros_like(angle), where=has_axis)  # pragma: no mutate -- out=None: the unset entries meet u = 0 (only inf/NaN left in reused memory would show)
     vector = u * factor[..., None]
     vector[..., 0] += np.where(has_axis, 0.0, angle)  # on the real axis: angle 0 or pi, along x
     return np.concatenate([real[..., None], vector], axis=-1) + 0.0
