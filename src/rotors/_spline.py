@@ -157,9 +157,9 @@ def squad(keys: ArrayLike, t: ArrayLike) -> np.ndarray:
     # their own: a short-path flip, decided afresh at each t, would make the curve jump by
     # nearly a full turn wherever a control point's dot product with the next, or that of the
     # two inner curves, changes sign. The keys are aligned already, so q_i -> q_{i+1} is short.
-    outer = _slerp(q[i], q[i + 1], h, short=False)
-    inner = _slerp(a[i], a[i + 1], h, short=False)
-    return _slerp(outer, inner, 2.0 * h * (1.0 - h), short=False)
+    outer = _slerp(q[i], q[i + 1], h, short=False)  # pragma: no mutate -- short=None is False too (short=True is killed by a test)
+    inner = _slerp(a[i], a[i + 1], h, short=False)  # pragma: no mutate -- short=None is False too
+    return _slerp(outer, inner, 2.0 * h * (1.0 - h), short=False)  # pragma: no mutate -- None is False; no flip for True: outer . inner > 0 (searched, not proven)
 
 
 def piecewise_slerp(keys: ArrayLike, t: ArrayLike) -> np.ndarray:
