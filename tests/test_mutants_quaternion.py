@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 import tracemalloc
 
+import mpmath
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
@@ -289,3 +290,25 @@ def test_one_quaternion_on_many_vectors_allocates_only_the_result():
     out, extra = _allocated_beyond_the_result(lambda: qt.rotate(q, v))
     assert extra <= SLACK, extra
     np.testing.assert_allclose(out, Rotation.from_quat(q[[1, 2, 3, 0]]).apply(v), rtol=0, atol=1e-14 * np.abs(v).max())
+
+
+# --- rotors.quaternion: found untested by the 2026-12-15 mutation run ---
+
+BIG = 1e308  # two of them sum beyond float64 (1.8e308)
+
+
+@pytest.mark.parametrize("small", [1.0 / 3.0, 1e-300, 2.0**-1060])
+def test_a_small_component_beside_two_huge_ones_keeps_its_relative_accuracy(small):
+    # the identity, a half-turn about z (x, y -> -x, -y) and a quarter-turn about z (x, y -> -y, x):
+    # each keeps z, and neither the result nor a product on the way overflows
+    h = np.sqrt(0.5)
+    q = np.array([[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0], [h, 0.0, 0.0, h]])
+    v = np.array([[BIG, BIG, small], [-BIG, -BIG, small], [BIG, -BIG, small]])
+    out = qt.rotate(q, v)
+    for row, qr, vr in zip(out, q, v):
+        ref = oracles.sandwich(qr, vr)
+        assert abs(ref[2] - small) <= mpmath.mpf(small) * 2.0**-100  # the oracle: z is kept
+        for got, exact in zip(row, ref):
+            assert abs(mpmath.mpf(float(got)) - exact) <= abs(exact) * 2.0**-50, (row, qr)  # 4 ulp
+    with np.errstate(over="ignore"):
+        assert not np.isfinite(out.sum(axis=1)).any()  # the case meant: every row's sum overflows

@@ -6,9 +6,15 @@ the canonical flip of a turn beyond pi (which negates every component).
 
 from __future__ import annotations
 
+import warnings
+
+import mpmath
 import numpy as np
+import pytest
 
 from rotors import quaternion as qt
+
+from . import oracles
 
 
 def test_from_rotvec_has_no_negative_zero():
@@ -19,3 +25,62 @@ def test_from_rotvec_has_no_negative_zero():
     assert not np.signbit(q[zeros]).any(), q
     np.testing.assert_allclose(q[0], [np.cos(0.5), 0.0, 0.0, np.sin(0.5)], rtol=1e-15)
     np.testing.assert_allclose(q[3], [-np.cos(2.0), np.sin(2.0), 0.0, 0.0], rtol=1e-15)  # canonical: s > 0
+
+
+# --- Rotation vectors (rotors._rotvec, through rotors.quaternion): found untested by the 2026-12-15 mutation run ---
+
+def test_from_rotvec_names_the_length_that_overflows():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(ValueError, match="^the length of r overflows float64$"):
+            qt.from_rotvec([[1.0, 0.0, 0.0], [1.7e308, -1.7e308, 1.7e308]])
+
+
+@pytest.mark.parametrize("length", [0.0, 5e-324, 1e-300, 1e-200, 3e-151, 1e-150, 2e-150, 1e-100, 1e-20])
+def test_from_rotvec_of_tiny_vectors_is_half_the_vector(length):
+    # sin(theta/2)/theta is 1/2 to far below rounding here: q = [1, r/2] to the last bit, on
+    # both sides of the switch to the limit at 1e-150
+    direction = np.array([0.6, -0.8, 0.0])
+    r = np.array([length * direction, [0.0, length, 0.0], [length, length, length] / np.sqrt(3.0)])
+    q = qt.from_rotvec(r)
+    for row, got in zip(r, q):
+        expected = oracles.rotvec_quaternion(row)
+        assert got[0] == 1.0
+        for c, e in zip(got[1:], expected[1:]):
+            assert abs(mpmath.mpf(float(c)) - e) <= abs(e) * 2.0**-53 + mpmath.mpf(2) ** -1075  # correctly rounded
+
+
+def _exact_rotvec_error(q, got):
+    """Largest component error of ``got`` against mpmath's rotation vector of ``q``, in spacings of each component."""
+    exact = oracles.rotvec_of(q)
+    return max(float(abs(mpmath.mpf(float(c)) - e) / mpmath.mpf(np.spacing(abs(float(e))))) for c, e in zip(got, exact))
+
+
+@pytest.mark.parametrize("x", [1e-300, 1e-30, 1e-12, 1e-9, 5e-9, 9e-9, 9.9e-9, 9.999999e-9])
+def test_to_rotvec_series_is_correctly_rounded_when_s_is_a_power_of_two(x):
+    # |u| / s = x < 1e-8: r = 2 atan(x)/x u / s, and atan(x)/x = 1 - x^2/3 differs from 1 by
+    # less than a quarter of an ulp, so 2 u / s (exact for s = 1, 1/2, 2) is r correctly rounded
+    rng = np.random.default_rng(20261215)
+    for s in (1.0, 0.5, 2.0):
+        direction = rng.normal(size=3)
+        u = x * s * direction / np.linalg.norm(direction)
+        q = np.concatenate([[s], u])
+        got = qt.to_rotvec(q)
+        assert _exact_rotvec_error(q, got) <= 0.5, (s, got)
+        assert _exact_rotvec_error(-q, qt.to_rotvec(-q)) <= 0.5  # -q: the same rotation
+
+
+@pytest.mark.parametrize("angle", [1e-15, 1e-12, 1e-8 * 0.999, 2e-8 * 0.999999, 2e-8, 2e-8 * 1.000001, 1e-4, 1e-2, 1.0, 3.0])
+def test_to_rotvec_within_two_ulp_on_both_sides_of_the_series(angle):
+    # unit quaternions of the angle (|u| / s = tan(angle / 2): the series ends at angle 2e-8)
+    rng = np.random.default_rng(7)
+    axes = rng.normal(size=(6, 3))
+    axes /= np.linalg.norm(axes, axis=1, keepdims=True)
+    r = angle * axes
+    q = qt.from_rotvec(r)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        got = qt.to_rotvec(q)
+    for row_q, row in zip(q, got):
+        exact = oracles.rotvec_of(row_q)
+        assert oracles.ulp_error(row, exact, oracles.norm(exact)) <= 2

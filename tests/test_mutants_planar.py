@@ -1,4 +1,4 @@
-"""rotors.planar.rotate at the float64 limit: what the second mutation run found unpinned.
+"""rotors.planar.rotate at the float64 limit: behaviour the mutation runs found untested.
 
 A rotated number beyond float64 is a ValueError that names it (with no RuntimeWarning from the
 multiplication that overflowed); one within float64 is returned, exact to rounding (mpmath).

@@ -1,4 +1,4 @@
-"""rotors.rodrigues near the float64 limit: what the second mutation run found unpinned.
+"""rotors.rodrigues near the float64 limit: behaviour the mutation runs found untested.
 
 Components near 1e308 make k . v, or a sum in the formula, overflow although the answer may
 not. Where the answer fits it is returned (checked against mpmath at 50 digits); where a part
