@@ -11,6 +11,7 @@ from __future__ import annotations
 import itertools
 import math
 import re
+import sys
 import warnings
 
 import numpy as np
@@ -68,7 +69,11 @@ def test_the_gimbal_lock_warning_says_what_is_lost_and_points_at_the_callers_lin
     )
     with pytest.warns(rotors.GimbalLockWarning, match="^" + re.escape(message) + "$") as record:
         qt.to_euler(q, seq)
-    assert [w.filename for w in record] == [__file__]  # the call above, not a line inside rotors
+    # the call above, not a line inside rotors; under `make mutants` mutmut's trampoline stands
+    # between this file and the function, and is the caller the warning must point at
+    trampoline = sys.modules.get("mutmut.mutation.trampoline")
+    caller = trampoline.__file__ if trampoline is not None else __file__
+    assert [w.filename for w in record] == [caller]
 
 
 # --- the edges of the warning band: closed, as in scipy -----------------------------------------
