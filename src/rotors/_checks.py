@@ -149,11 +149,11 @@ def canonical_rows(q: FloatArray) -> FloatArray:
     has its first nonzero component positive (no negative zeros): the sign rule of
     :func:`rotors.quaternion.canonical`, in two passes where the scalar part decides."""
     s = q[..., 0]
-    flip = np.asarray(s < 0.0)  # an array also for one quaternion, to be patched below
+    flip = np.asarray(s < 0.0)  # an array also for one quaternion, to be patched below  # pragma: no mutate -- every row with s == 0 is decided again below
     tie = s == 0.0  # half-turns (and zero rows): decided by x, then y, then z
     if tie.any():
         rest = q[tie][:, 1:]
-        first = np.take_along_axis(rest, np.argmax(rest != 0.0, axis=-1)[:, None], axis=-1)[:, 0]
+        first = np.take_along_axis(rest, np.argmax(rest != 0.0, axis=-1)[:, None], axis=-1)[:, 0]  # pragma: no mutate -- rest is 2-D (axis 1 is -1), and numpy >= 2.3 (pinned 2.4.6) defaults axis to -1
         flip[tie] = first < 0.0
     return np.where(flip[..., None], -q, q) + 0.0  # + 0.0 turns -0.0 into +0.0
 

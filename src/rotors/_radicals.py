@@ -101,8 +101,8 @@ class Radicals:
                 return c**exponent * m**p
         key = (numerator, denominator, q)
         if key not in self._roots:
-            r = sp.Dummy("r")
-            self.relations.add(r, (), sp.expand(r**q * denominator - numerator), front=True)
+            r = sp.Dummy("r")  # pragma: no mutate -- a Dummy is told apart by its index, not its name, and this one is never printed
+            self.relations.add(r, (), sp.expand(r**q * denominator - numerator), front=True)  # pragma: no mutate -- front only orders the variables: same ideal, same zero remainders (it spares a Groebner basis)
             self._roots[key] = r
         return self._roots[key] ** p
 
@@ -121,8 +121,8 @@ class Radicals:
         for key in ((numerator, denominator), (sp.expand(-numerator), denominator)):
             if key in self._absolutes:
                 return self._absolutes[key]
-        a = sp.Dummy("A")
-        self.relations.add(a, (), sp.expand(a**2 * denominator**2 - numerator**2), front=True)
+        a = sp.Dummy("A")  # pragma: no mutate -- a Dummy is told apart by its index, not its name, and this one is never printed
+        self.relations.add(a, (), sp.expand(a**2 * denominator**2 - numerator**2), front=True)  # pragma: no mutate -- front: see _root
         self.real.add(a)
         self._absolutes[(numerator, denominator)] = a
         return a
