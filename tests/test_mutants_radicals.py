@@ -36,6 +36,7 @@ TRUE = [
     ("declared factor split off", sp.sqrt(x * y), sp.sqrt(x) * sp.sqrt(y), (x,)),
     ("absolute value of a quotient", (sp.Abs(x + 1 / y) - 1) * (sp.Abs(x + 1 / y) + 1), (x + 1 / y) ** 2 - 1, ()),
     ("absolute value of a constant", sp.Abs(1 / (S**2 + C**2 - 3)), sp.Rational(1, 2), ()),
+    ("absolute value of a quotient constant modulo the relations", sp.Abs(S**2 + C**2 - 1 + 1 / (S**2 + C**2 + 1)), sp.Rational(1, 2), ()),
     ("|e| and |-e| are one variable", sp.Abs(x - y), sp.Abs(y - x + S**2 + C**2 - 1), ()),
     ("nested absolute values", (sp.Abs(sp.Abs(x) - 1) + 1) * (sp.Abs(sp.Abs(x) - 1) - 1), x**2 - 2 * sp.Abs(x), ()),
 ]
@@ -104,3 +105,21 @@ def test_root_or_absolute_value_of_an_expression_defined_nowhere_proves_nothing(
     # the denominator reduces to 0: the expression is kept as it is, and no claim about it is proved
     assert not _algebraically_zero(expr - 1, [])
     assert not _algebraically_zero(expr - x, [])
+
+
+def test_absolute_value_next_to_a_complex_cube_root_is_not_real():
+    # (-1)**(1/3) is the principal cube root e^{i pi/3}: |x + w|^2 = (x + w)^2 is false (mpmath)
+    z = x + (S**2 + C**2 - 2) ** sp.Rational(1, 3)
+    w = mpmath.mpf("0.7") + mpmath.cbrt(mpmath.mpc(-1))
+    assert mpmath.im(w) > 0.8
+    assert not mpmath.almosteq(abs(w) ** 2, w**2)
+    assert not _algebraically_zero(sp.Abs(z) ** 2 - z**2, [])
+
+
+def test_absolute_value_of_a_quotient_that_is_zero_modulo_the_relations_is_zero():
+    # |ZERO (1 + 1/x)| = 0 wherever x != 0 (mpmath: below 1e-25 at random points)
+    lhs = sp.Abs(ZERO + ZERO / x)
+    assert all(abs(a) < 1e-25 for a, _ in _values(lhs, sp.Integer(0), ()))
+    assert is_identity(lhs, 0)
+    assert is_identity(lhs, 0, nonnegative=[y])
+    assert not is_identity(lhs + sp.Abs(ZERO + 1 / x), 0)

@@ -110,6 +110,8 @@ class Radicals:
         numerator, denominator = self._parts(arg)
         if denominator == 0:
             return sp.Abs(arg)
+        if numerator == 0:  # zero wherever it is defined, as |ZERO (1 + 1/x)| with ZERO = sin^2 + cos^2 - 1
+            return sp.Integer(0)
         if not (numerator.free_symbols or denominator.free_symbols):
             return sp.Abs(numerator / denominator)
         for m in self.nonnegative:  # e = c M with M >= 0: |e| = |c| M
@@ -134,7 +136,7 @@ class Radicals:
         ratio that cancels to a number is exact, whatever the forms.
         """
         target_numerator, target_denominator = self._parts(target)
-        if target_numerator == 0 or numerator == 0:
+        if target_numerator == 0 or numerator == 0:  # pragma: no mutate -- only a shortcut: c = 0 (from _root: _absolute returns 0 first) is not positive, and 1/0 gives zoo, refused by both callers
             return None
         ratio = sp.cancel(sp.expand(numerator * target_denominator) / sp.expand(denominator * target_numerator))
         return None if ratio.free_symbols else ratio
