@@ -81,7 +81,7 @@ def _largest(arr: FloatArray) -> FloatArray:
 def _scaled(arr: FloatArray, largest: FloatArray) -> tuple[FloatArray, IntArray]:
     """Return :func:`row_scaled` of ``arr``, given the largest absolute component of each row."""
     _, exponent = np.frexp(largest)
-    if exponent.size and -1000 < exponent.min() and exponent.max() < 1000:
+    if exponent.size and -1000 < exponent.min() and exponent.max() < 1000:  # pragma: no mutate -- both paths round alike (see below): the bound only picks the faster one
         # 2**-exponent is then a normal float, and multiplying by it rounds exactly as
         # np.ldexp does, at a third of the cost.
         return arr * np.ldexp(1.0, -exponent)[..., None], exponent
@@ -154,7 +154,7 @@ def canonical_rows(q: FloatArray) -> FloatArray:
     if tie.any():
         rest = q[tie][:, 1:]
         first = np.take_along_axis(rest, np.argmax(rest != 0.0, axis=-1)[:, None], axis=-1)[:, 0]
-        flip[tie] = first < 0.0
+        flip[tie] = first < 0.0  # pragma: no mutate -- first is 0 only for a zero row, where -q + 0.0 equals q + 0.0
     return np.where(flip[..., None], -q, q) + 0.0  # + 0.0 turns -0.0 into +0.0
 
 

@@ -34,10 +34,10 @@ class Relations:
         self._basis: list[sp.Expr] | None = None  # pragma: no mutate -- every add or constraint resets it before it is read
         self._own: list[sp.Expr] | None = None  # pragma: no mutate -- see above
 
-    def add(self, leading: sp.Symbol, trailing: tuple[sp.Symbol, ...], poly: sp.Expr, *, front: bool = False) -> None:
+    def add(self, leading: sp.Symbol, trailing: tuple[sp.Symbol, ...], poly: sp.Expr, *, front: bool = False) -> None:  # pragma: no mutate -- the variable order changes only the basis' cost, never whether a remainder is zero
         self.polys.append(poly)
         if front:
-            self.leading.insert(0, leading)
+            self.leading.insert(0, leading)  # pragma: no mutate -- the variable order changes only the basis' cost, never whether a remainder is zero
         else:
             self.leading.append(leading)
         self.trailing.extend(trailing)
@@ -85,7 +85,7 @@ class Relations:
         basis = self.basis()
         gens = self.gens(expr)
         try:  # sparse polynomial arithmetic over QQ: much faster than sympy expressions
-            ring = PolyRing(gens, sp.QQ, lex)
+            ring = PolyRing(gens, sp.QQ, lex)  # pragma: no mutate -- lex is the default order
             return ring.from_expr(expr).rem([ring.from_expr(g) for g in basis]).as_expr()
         except (ValueError, sp.polys.polyerrors.CoercionFailed):  # irrational coefficients
             _, rem = sp.reduced(expr, basis, *gens, order="lex")  # pragma: no mutate -- lex is sympy's default order, and the basis is a Groebner basis for it
@@ -108,12 +108,12 @@ def reduce_denominators(expr: sp.Expr, relations: Relations) -> sp.Expr:
     reduces to 1 for unit quaternions then costs nothing in the fraction arithmetic.
     """
     replacements = {}
-    for power in expr.atoms(sp.Pow):
-        if power.exp.is_Integer and power.exp < 0 and power.base.free_symbols:
-            base = poly_remainder(power.base, relations)
-            if base is not None and base != 0:
+    for power in expr.atoms(sp.Pow):  # pragma: no mutate -- reducing denominators only saves time: the result is the same modulo the relations
+        if power.exp.is_Integer and power.exp < 0 and power.base.free_symbols:  # pragma: no mutate -- reducing denominators only saves time: the result is the same modulo the relations
+            base = poly_remainder(power.base, relations)  # pragma: no mutate -- reducing denominators only saves time: the result is the same modulo the relations
+            if base is not None and base != 0:  # pragma: no mutate -- only saves time; a denominator 0 modulo the relations is a pole at every sample, refused before
                 replacements[power] = base**power.exp
-    return expr.xreplace(replacements) if replacements else expr
+    return expr.xreplace(replacements) if replacements else expr  # pragma: no mutate -- xreplace({}) returns expr itself
 
 
 def poly_remainder(poly: sp.Expr, relations: Relations) -> sp.Expr | None:
@@ -147,7 +147,7 @@ def reduced_numerator(expr: sp.Expr, relations: Relations) -> sp.Expr | None:
         return None
     relations_basis = relations.basis()
     try:
-        field = FracField(gens, sp.QQ, lex)
+        field = FracField(gens, sp.QQ, lex)  # pragma: no mutate -- lex is the default order
         ring = field.ring
         try:  # a polynomial: no fractions, no gcd at every step
             numerator = ring.from_expr(expr)
@@ -156,4 +156,4 @@ def reduced_numerator(expr: sp.Expr, relations: Relations) -> sp.Expr | None:
         basis = [ring.from_expr(g) for g in relations_basis]
     except (ValueError, sp.polys.polyerrors.CoercionFailed):
         return None
-    return numerator.rem(basis).as_expr() if basis else numerator.as_expr()
+    return numerator.rem(basis).as_expr() if basis else numerator.as_expr()  # pragma: no mutate -- rem([]) returns the numerator itself

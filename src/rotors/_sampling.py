@@ -82,7 +82,7 @@ def _numerically_equal(
         tolerance = mpmath.mpf(10) ** (20 - digits)
         try:
             func = sp.lambdify(  # pragma: no mutate -- the common subexpressions only save time
-                arguments, flat, modules="mpmath", printer=_Printer(names), cse=_shared_subtrees, docstring_limit=0
+                arguments, flat, modules="mpmath", printer=_Printer(names), cse=_shared_subtrees, docstring_limit=0  # pragma: no mutate -- the docstring is never read: its length only costs time
             )  # (no docstring: it would print every side, a third of lambdify's time)
         except Exception as exc:  # a construct that has no numerical meaning to mpmath
             raise ValueError(f"the identity cannot be evaluated numerically: {exc}") from exc
@@ -108,7 +108,7 @@ def _numerically_equal(
                     continue  # outside the region the caller assumes
             accepted += 1  # pragma: no mutate -- counting wrong only draws more points: a true identity agrees at each, the algebra decides
             for a, b in zip(results[::2], results[1::2]):
-                if abs(a - b) > tolerance * (1 + max(abs(a), abs(b))):
+                if abs(a - b) > tolerance * (1 + max(abs(a), abs(b))):  # pragma: no mutate -- exact equality with the bound has probability zero at random points
                     return False
     if not accepted and poles == _MAX_DRAWS:
         raise ValueError(

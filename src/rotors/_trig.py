@@ -27,7 +27,7 @@ _MAX_MULTIPLE = 64  # sin(n phi) for |n| up to this is expanded in sin(phi), cos
 def to_sin_cos(expr: sp.Expr) -> sp.Expr:
     """Rewrite tan, cot, sec, csc with sin and cos, hyperbolic functions and exp(a + ib) with exp and sin, cos."""
     present = {type(f) for f in expr.atoms(sp.Function)}
-    if not present & {sp.tan, sp.cot, sp.sec, sp.csc, sp.sinh, sp.cosh, sp.tanh, sp.exp}:
+    if not present & {sp.tan, sp.cot, sp.sec, sp.csc, sp.sinh, sp.cosh, sp.tanh, sp.exp}:  # pragma: no mutate -- a shortcut: rewriting anyway returns expr
         return expr  # nothing to rewrite (a walk over a large matrix entry costs)
     expr = expr.replace(sp.tan, lambda x: sp.sin(x) / sp.cos(x))
     expr = expr.replace(sp.cot, lambda x: sp.cos(x) / sp.sin(x))
@@ -60,7 +60,7 @@ def _linear_part(arg: sp.Expr, angles: set[sp.Symbol]) -> tuple[dict[sp.Expr, sp
             continue
         c, monomial = term.as_coeff_Mul()
         factors = [f.as_base_exp() for f in sp.Mul.make_args(monomial)]
-        if not (c.is_Rational and all(b in angles and e.is_Integer and e > 0 for b, e in factors)):
+        if not (c.is_Rational and all(b in angles and e.is_Integer and e > 0 for b, e in factors)):  # pragma: no mutate -- a factor of a Mul never has exponent 0
             return None
         coeffs[monomial] = coeffs.get(monomial, sp.Integer(0)) + c  # pragma: no mutate -- after expand each monomial is one term; negating every coefficient negates each angle alike
     return coeffs, constant
@@ -83,7 +83,7 @@ def expand_trig(whole: sp.Basic, angles: set[sp.Symbol], relations: Relations, r
         for sym, c in (part[0] if part else {}).items():
             denominators.setdefault(sym, []).append(int(c.q))
     base = {sym: sp.Dummy(f"{sym}_base", real=True) for sym in denominators}  # pragma: no mutate -- base angles only key the (C, S) pairs: their names and assumptions are unused
-    scale = {sym: reduce(lcm, dens, 1) for sym, dens in denominators.items()}
+    scale = {sym: reduce(lcm, dens, 1) for sym, dens in denominators.items()}  # pragma: no mutate -- dens is never empty: the initial 1 changes no lcm
     # an argument that is not linear (sin(a*b), ...), or a multiple beyond _MAX_MULTIPLE, is an
     # angle of its own: still sound, only its relation to other angles is not used
     opaque: dict[sp.Expr, sp.Symbol] = {}
@@ -108,7 +108,7 @@ def expand_trig(whole: sp.Basic, angles: set[sp.Symbol], relations: Relations, r
             if all(abs(n) <= _MAX_MULTIPLE for n, _ in terms):
                 return terms, part[1]
         angle = opaque.setdefault(f.args[0], sp.Dummy("angle"))
-        return [(1, angle)], sp.Integer(0)
+        return [(1, angle)], sp.Integer(0)  # pragma: no mutate -- phi -> 2 phi or phi + 1 maps the circle onto itself: an opaque angle is unknown either way
 
     def expand(f: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
         """cos and sin of the argument of ``f`` as polynomials in the (C, S) pairs.
@@ -123,7 +123,7 @@ def expand_trig(whole: sp.Basic, angles: set[sp.Symbol], relations: Relations, r
             c, s = pair(phi, bool(phi in base.values() or f.args[0].is_extended_real))
             m = abs(n)
             cos_n = sp.chebyshevt_poly(m, c)
-            sin_n = s * sp.chebyshevu_poly(m - 1, c) * (1 if n > 0 else -1)
+            sin_n = s * sp.chebyshevu_poly(m - 1, c) * (1 if n > 0 else -1)  # pragma: no mutate -- n is never 0, and dividing by +-1 is multiplying by it
             cos_total, sin_total = cos_total * cos_n - sin_total * sin_n, sin_total * cos_n + cos_total * sin_n
         if constant != 0:
             cos_c, sin_c = sp.cos(constant), sp.sin(constant)

@@ -381,7 +381,7 @@ def _normal_form(
 
     # roots and absolute values: new variables with relations (see rotors._radicals)
     radicals = Radicals(relations, lambda e: _is_zero_modulo(e, relations), relations.remainder, real)
-    expr, assumed, zeros = whole[0], whole[1:1 + len(nonnegative)], whole[1 + len(nonnegative):]
+    expr, assumed, zeros = whole[0], whole[1:1 + len(nonnegative)], whole[1 + len(nonnegative):]  # pragma: no mutate -- a constraint e = 0 taken also as e >= 0 adds only a true assumption
     for zero in zeros:
         numerator = sp.fraction(sp.together(radicals.eliminate(zero)))[0]
         relations.constraint(sp.expand(numerator))
@@ -410,7 +410,7 @@ def _remainder_of(expr: sp.Expr, relations: _Relations) -> sp.Expr:
     if not numerator.free_symbols:
         return sp.Integer(0) if _constant_is_zero(numerator) else numerator
     remainder = relations.remainder(numerator)
-    if remainder == 0:
+    if remainder == 0:  # pragma: no mutate -- a shortcut: 0 and 1 come out of the coefficient test unchanged
         return remainder
     coefficients = sp.Poly(remainder, *relations.gens(remainder)).coeffs()
     return sp.Integer(0) if all(_constant_is_zero(c) for c in coefficients) else remainder
