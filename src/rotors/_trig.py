@@ -107,7 +107,7 @@ def expand_trig(whole: sp.Basic, angles: set[sp.Symbol], relations: Relations, r
             terms = [(int(c * scale[sym]), base[sym]) for sym, c in part[0].items() if c != 0]
             if all(abs(n) <= _MAX_MULTIPLE for n, _ in terms):
                 return terms, part[1]
-        angle = opaque.setdefault(f.args[0], sp.Dummy("angle"))
+        angle = opaque.setdefault(f.args[0], sp.Dummy("angle"))  # pragma: no mutate -- the dummy's name is never printed; each argument's own angle is tested
         return [(1, angle)], sp.Integer(0)  # pragma: no mutate -- phi -> 2 phi or phi + 1 maps the circle onto itself: an opaque angle is unknown either way
 
     def expand(f: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
