@@ -31,6 +31,12 @@ def test_a_shift_by_an_unevaluated_constant_uses_the_angle_sum_formulas():
     # sin(1) and cos(1) are real: |sin(x + 1)|^2 is its square
     assert is_identity(sp.Abs(sp.sin(x + 1)) ** 2, sp.sin(x + 1) ** 2)
     assert is_identity(sp.sqrt(sp.cos(x + 1) ** 2), sp.Abs(sp.cos(x + 1)))
+    # the same real number written two ways: the product of their absolute values is its square
+    # only if sin(1) and cos(1) are known to be real
+    u1 = sp.sin(x + 1) + sp.cos(x)
+    u2 = sp.cos(x) + sp.sin(x) * sp.cos(1) + sp.cos(x) * sp.sin(1)
+    assert is_identity(sp.Abs(u1) * sp.Abs(u2), u1 * u2)
+    assert not is_identity(sp.Abs(u1) * sp.Abs(u2), -u1 * u2)
 
 
 def test_opaque_angles_of_distinct_arguments_stay_distinct():
