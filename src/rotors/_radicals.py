@@ -61,7 +61,7 @@ class Radicals:
         """``expr`` with every non-constant fractional power and absolute value replaced."""
         if expr in self._memo:
             return self._memo[expr]
-        if not expr.args or not expr.free_symbols:
+        if not expr.args or not expr.free_symbols:  # pragma: no mutate -- a shortcut: walking a constant gives it back equal (_root and _absolute evaluate constants exactly)
             result = expr
         else:
             args = [self.eliminate(a) for a in expr.args]
