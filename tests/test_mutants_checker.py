@@ -1,7 +1,7 @@
-"""The symbolic checker's helpers (_sampling, _relations, _radicals): behaviour mutation testing found unpinned.
+"""rotors._sampling: the behaviour that mutation testing found unpinned.
 
-The numerical stage names what it cannot do in full sentences; the relations order their
-variables even when there are no relations yet; constants under a root are left to sympy.
+The numerical stage names what it cannot do in full sentences: a side undefined at every point
+tried, and a construct lambdify cannot print for mpmath.
 """
 
 from __future__ import annotations
@@ -11,11 +11,10 @@ import re
 import pytest
 import sympy as sp
 
-from rotors._relations import Relations
 from rotors._sampling import _MAX_DRAWS
 from rotors.symbolic import is_identity
 
-x, y = sp.symbols("x y", real=True)
+x = sp.Symbol("x", real=True)
 
 
 def test_a_side_undefined_everywhere_is_refused_with_the_reason():
@@ -39,10 +38,6 @@ def test_a_construct_mpmath_cannot_evaluate_is_refused_with_the_reason():
     # one that fails when called (a name mpmath lacks) and one that fails when printed
     with pytest.raises(ValueError, match="^the identity cannot be evaluated numerically: .*DiracDelta"):
         is_identity(sp.DiracDelta(x), 0)
-    with pytest.raises(ValueError, match="^the identity cannot be evaluated numerically: _Unprintable has no mpmath form$"):
+    unprintable = "^the identity cannot be evaluated numerically: _Unprintable has no mpmath form$"
+    with pytest.raises(ValueError, match=unprintable):
         is_identity(_Unprintable(x), 0)
-
-
-def test_the_variables_of_no_relations_are_the_symbols_by_name():
-    assert Relations().ordered({y, x}) == [x, y]
-    assert Relations().ordered() == []
