@@ -44,8 +44,8 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/build_time.py
 
 # mutmut keeps its results in mutants/ and re-tests only what changed since the last run;
-# `rm -rf mutants` for a run from scratch (70 minutes on 2 busy shared cores, 2026-12-14;
-# a re-run after new tests takes a few minutes). The score is printed per module; below
+# `rm -rf mutants` for a run from scratch (about 4,700 mutants at 40-65 a minute on 2 cores,
+# so one to two hours; a re-run after new tests takes 10-15 minutes, most of it mapping tests). The score is printed per module; below
 # MUTANT_MIN percent killed the target fails.
 mutants: $(STAMP)
 	$(BIN)/python tests/mutation_score.py --retest
