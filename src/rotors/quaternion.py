@@ -356,10 +356,10 @@ def rotate(q: ArrayLike, v: ArrayLike) -> FloatArray:
     """
     arr = _checks.quaternion(q, check_finite=False)  # checked through the result  # pragma: no mutate -- checking first names the same fault (or, with a bad v too, the other true one)
     vec = _checks.vector(v, check_finite=False)  # pragma: no mutate -- checking first names the same fault (or, with a bad q too, the other true one)
-    if arr.size == 4 and vec.size > 3:
-        shape = _checks.batch_shape(arr.shape[:-1], vec.shape[:-1], names="q and v")
+    if arr.size == 4 and vec.size > 3:  # pragma: no mutate -- v has 3 components: its size is never 4
+        shape = _checks.batch_shape(arr.shape[:-1], vec.shape[:-1], names="q and v")  # pragma: no mutate -- one quaternion broadcasts against any v: the names are never shown
         matrix = _evaluate(_matrix, 9, arr.reshape(1, 4)).reshape(3, 3)
-        product = _matrix_times(matrix, vec.reshape(-1, 3))
+        product = _matrix_times(matrix, vec.reshape(-1, 3))  # pragma: no mutate -- numpy reads any negative length as -1
         if product is not None:
             return product.T.reshape(shape + (3,))
         arr = np.broadcast_to(arr, shape + (4,))  # NaN, inf or overflow: let the rows tell
