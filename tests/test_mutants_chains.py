@@ -120,17 +120,10 @@ def _wide_factors(kind: str) -> np.ndarray:
     return wide
 
 
+@pytest.mark.parametrize("chain", [compare.compose_chain, compare.reference_chain])
 @pytest.mark.parametrize("kind", ["quaternion", "matrix"])
-def test_compose_chain_of_wider_factors_is_the_float64_chain_of_their_float64_values(kind):
+def test_a_chain_of_wider_factors_is_the_float64_chain_of_their_float64_values(chain, kind):
     wide = _wide_factors(kind)
-    got = compare.compose_chain(wide, kind, 2)
+    got = chain(wide, kind, 2)
     assert got.dtype == np.float64
-    np.testing.assert_array_equal(got, compare.compose_chain(wide.astype(np.float64), kind, 2))
-
-
-@pytest.mark.parametrize("kind", ["quaternion", "matrix"])
-def test_reference_chain_of_wider_factors_takes_their_float64_values(kind):
-    wide = _wide_factors(kind)
-    got = compare.reference_chain(wide, kind, 2)
-    assert got.dtype == np.float64
-    np.testing.assert_array_equal(got, compare.reference_chain(wide.astype(np.float64), kind, 2))
+    np.testing.assert_array_equal(got, chain(wide.astype(np.float64), kind, 2))

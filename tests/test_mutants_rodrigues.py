@@ -25,11 +25,16 @@ def _exact_parts(v, axis):
     return parallel, [a - b for a, b in zip(oracles.mp(v), parallel)]
 
 
-@pytest.mark.parametrize("axis", [[1.0, 1.0, 0.0], [0.0, 1.0, 1.0], [1.0, 0.0, 0.0], [0.0, 0.0, -2.0]])
-def test_decompose_along_an_axis_with_a_zero_component_near_the_float_limit(axis):
-    # |v| = 2.9e308: k . v overflows to inf, and 0 * inf in k (k . v) is NaN ("invalid");
-    # the parts themselves are floats
-    v = [1.7e308, 1.7e308, 1.7e308]
+@pytest.mark.parametrize(
+    "v, axis",
+    [
+        # |v| = 2.9e308: k . v overflows to inf, and 0 * inf in k (k . v) is NaN ("invalid")
+        *[([1.7e308, 1.7e308, 1.7e308], k) for k in ([1.0, 1.0, 0.0], [0.0, 1.0, 1.0], [1.0, 0.0, 0.0], [0.0, 0.0, -2.0])],
+        # a parallel part that fits and a perpendicular part of 1.6e308
+        ([1.5e308, -1.1e308, 0.0], [0.3, 0.95, 0.0]),
+    ],
+)
+def test_decompose_near_the_float_limit_is_exact_to_rounding(v, axis):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         parallel, perpendicular = rodrigues.decompose(v, axis)
@@ -64,18 +69,6 @@ def test_decompose_names_the_perpendicular_part_beyond_float64(v, axis):
         warnings.simplefilter("error")
         with pytest.raises(ValueError, match="^the perpendicular part overflows float64$"):
             rodrigues.decompose(v, axis)
-
-
-def test_decompose_keeps_a_perpendicular_part_near_the_float_limit():
-    # the same v and k with a parallel part that fits and a perpendicular part of 1.6e308
-    v, axis = [1.5e308, -1.1e308, 0.0], [0.3, 0.95, 0.0]
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        parallel, perpendicular = rodrigues.decompose(v, axis)
-    expected_parallel, expected_perpendicular = _exact_parts(v, axis)
-    scale = oracles.norm(oracles.mp(v))
-    assert oracles.ulp_error(parallel, expected_parallel, scale) <= 4
-    assert oracles.ulp_error(perpendicular, expected_perpendicular, scale) <= 4
 
 
 @pytest.mark.parametrize("v", [[1.7e308, -1.7e308, 0.0], [[1.0, 0.0, 0.0], [1.7e308, -1.7e308, 0.0]]])
