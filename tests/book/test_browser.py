@@ -214,7 +214,25 @@ async (phone) => {
       return r.width > 0 && r.height > 0 && getComputedStyle(el).visibility !== 'hidden'; };
   const search_buttons = [...document.querySelectorAll('.search-button__button')].filter(shown)
       .length;
+  // pictures (desktop): every image, animation, 3D scene and rendered table that is drawn,
+  // as [top, bottom] in page pixels, in reading order; the article's own extent
+  const y0 = window.scrollY;
+  const pictures = phone ? [] : [...article.querySelectorAll(
+        'img, .rotors-player, .rotors-scene, table')]
+      .filter(el => !el.parentElement.closest('.rotors-player, .rotors-scene'))
+      .map(el => [el.getBoundingClientRect(), el.closest('section[id]')])
+      .filter(([r]) => r.height > 40)
+      .map(([r, sec]) => [r.top + y0, r.bottom + y0, sec ? sec.id : ''])
+      .sort((a, b) => a[0] - b[0]);
+  const ar = article.getBoundingClientRect();
+  const extent = [ar.top + y0, ar.bottom + y0];
+  // code: non-blank lines of the code cells a reader sees (a folded cell shows none)
+  const code_lines = [...article.querySelectorAll('div.cell_input pre')]
+      .filter(el => el.getBoundingClientRect().height > 0)
+      .map(el => el.innerText.split('\n').filter(l => l.trim()).length)
+      .reduce((sum, n) => sum + n, 0);
   return {
+    pictures, extent, code_lines,
     wide_tables, search_buttons, scenes, wide_displays,
     theme: document.documentElement.dataset.theme, mode: document.documentElement.dataset.mode,
     title: document.title, sources: sources.length, containers, untypeset, merrors, raw,
@@ -559,3 +577,45 @@ def test_the_screenshots_are_saved(site):
         assert site.visit(name, "light", PHONE).screenshot.stat().st_size > 10_000
     index = {f"{v.page} {v.mode} {v.width}": str(v.screenshot) for v in site.visits.values()}
     (site.shots / "screenshots.json").write_text(json.dumps(index, indent=1), encoding="utf-8")
+
+
+SCREEN = 900  # a desktop screen, the height of the 1280 x 900 viewport
+CHAPTERS = [p for p in PAGES if re.match(r"chapters/\d\d_", p)]
+# writing.md: a picture within the first three screens, and within every four after that. The
+# glossary, the API reference and the bibliography are lists to look things up in, not read.
+PICTURE_PAGES = CHAPTERS + ["chapters/conventions"]
+MAX_VISIBLE_CODE_LINES = 945  # issue 21: half of the 1,890 visible before the checks folded
+
+
+def picture_stretches(report: dict) -> tuple[float, list[tuple[float, str]]]:
+    """Where the first picture starts (in screens from the top of the page), and each stretch of
+    the article without a picture (in screens) with the section that ends it."""
+    top, bottom = report["extent"]
+    pictures = report["pictures"]
+    first = pictures[0][0] / SCREEN if pictures else float("inf")
+    stretches, reached = [], top
+    for start, end, section in pictures:
+        stretches.append(((start - reached) / SCREEN, section))
+        reached = max(reached, end)
+    stretches.append(((bottom - reached) / SCREEN, "the end of the page"))
+    return first, stretches
+
+
+@pytest.mark.parametrize("name", PICTURE_PAGES)
+def test_a_picture_every_four_screens(site, name):
+    """At 1280 x 900: the first figure, animation, scene or table within three screens, and
+    no stretch of more than four screens without one."""
+    first, stretches = picture_stretches(site.visit(name).report)
+    assert first <= 3.0, f"the first picture starts {first:.1f} screens down"
+    long = [f"{length:.1f} screens before {section}" for length, section in stretches
+            if length > 4.0]
+    assert long == []
+
+
+def test_visible_code_is_at_most_half_of_what_it_was(site):
+    """Non-blank lines of code a reader sees in the ten chapters at 1280 px (folded cells
+    count nothing)."""
+    lines = {name: site.visit(name).report["code_lines"] for name in CHAPTERS}
+    print("\nvisible code lines:", lines, "total", sum(lines.values()))
+    assert len(lines) == 10
+    assert sum(lines.values()) <= MAX_VISIBLE_CODE_LINES, lines
