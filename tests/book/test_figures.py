@@ -234,6 +234,9 @@ def _every_figure():
         "gimbal_axes": plotting.gimbal_axes,
         "nose_paths": lambda: plotting.nose_paths(keys),
         "cover_picture": plotting.cover_picture,
+        "first_order_spiral": plotting.first_order_spiral,
+        "perpendicular_turn": plotting.perpendicular_turn,
+        "pure_products": plotting.pure_products,
         "drift_figure": lambda: plotting.drift_figure(
             compare.drift_experiment(steps=2000, every=100),
             compare.repair_errors(np.logspace(-8, -2, 4), samples=20)),
