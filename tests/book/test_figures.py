@@ -237,6 +237,7 @@ def _every_figure():
         "first_order_spiral": plotting.first_order_spiral,
         "perpendicular_turn": plotting.perpendicular_turn,
         "pure_products": plotting.pure_products,
+        "matrix_columns": lambda: plotting.matrix_columns(qt.from_axis_angle(z, 1.3)),
         "drift_figure": lambda: plotting.drift_figure(
             compare.drift_experiment(steps=2000, every=100),
             compare.repair_errors(np.logspace(-8, -2, 4), samples=20)),

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from rotors import quaternion, rodrigues
+from rotors import quaternion as qt
 from rotors.book import plotting
 
 
@@ -59,3 +60,16 @@ def test_pure_products_draws_opposite_vector_parts():
     assert any("−0.50" in t for t in texts), texts          # the scalar part, −a·b
     styles = {gid: lines(fig)[gid].get_linestyle() for gid in ("ab", "ba")}
     assert styles["ab"] != styles["ba"]                      # apart without their colour
+
+
+def test_matrix_columns_are_the_turned_axes():
+    q = qt.from_axis_angle([0.3, 0.2, 1.0], np.radians(75.0))
+    drawn = lines(plotting.matrix_columns(q))
+    R = qt.to_matrix(q)
+    for j, name in enumerate("xyz"):
+        assert np.allclose(np.array(drawn[f"e_{name}"].get_data_3d())[:, -1], np.eye(3)[j])
+        tip = np.array(drawn[f"R e_{name}"].get_data_3d())[:, -1]
+        assert np.allclose(tip, R[:, j])
+        assert np.allclose(tip, qt.rotate(q, np.eye(3)[j]))   # where the sandwich sends e_j
+    axis = np.array(drawn["axis"].get_data_3d())[:, -1]
+    assert np.allclose(np.cross(axis, [0.3, 0.2, 1.0]), 0.0)
