@@ -237,6 +237,7 @@ def _every_figure():
         "first_order_spiral": plotting.first_order_spiral,
         "perpendicular_turn": plotting.perpendicular_turn,
         "pure_products": plotting.pure_products,
+        "exponential_series": plotting.exponential_series,
         "matrix_columns": lambda: plotting.matrix_columns(qt.from_axis_angle(z, 1.3)),
         "drift_figure": lambda: plotting.drift_figure(
             compare.drift_experiment(steps=2000, every=100),

@@ -73,3 +73,20 @@ def test_matrix_columns_are_the_turned_axes():
         assert np.allclose(tip, qt.rotate(q, np.eye(3)[j]))   # where the sandwich sends e_j
     axis = np.array(drawn["axis"].get_data_3d())[:, -1]
     assert np.allclose(np.cross(axis, [0.3, 0.2, 1.0]), 0.0)
+
+
+def test_exponential_series_closes_in_on_exp():
+    u, angle = np.array([2.0, -3.0, 6.0]) / 7.0, 4.0
+    drawn = lines(plotting.exponential_series(u, angle, 12))
+    sums = drawn["partial sums"].get_xydata()
+    assert len(sums) == 13 and np.allclose(sums[0], [1.0, 0.0])
+    assert np.allclose(sums[1], [1.0, angle / 2])             # 1 + p
+    assert np.allclose(sums[2], [1.0 - angle**2 / 8, angle / 2])
+    limit = qt.exp(qt.pure(angle / 2 * u))
+    star = drawn["limit"].get_xydata()[0]
+    assert np.allclose(star, [limit[0], limit[1:] @ u])
+    assert np.allclose(star, [np.cos(angle / 2), np.sin(angle / 2)])
+    gaps = np.linalg.norm(sums - star, axis=1)
+    assert gaps[-1] < 1e-4 and gaps[-1] < gaps[6] < gaps[3]   # the sums close in
+    arc = drawn["arc"].get_xydata()
+    assert np.allclose(arc[-1], star)
