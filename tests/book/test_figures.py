@@ -238,6 +238,7 @@ def _every_figure():
         "perpendicular_turn": plotting.perpendicular_turn,
         "pure_products": plotting.pure_products,
         "exponential_series": plotting.exponential_series,
+        "constant_rate_trails": lambda: plotting.constant_rate_trails(q0, [0.2, 0.5, 1.0], 2.5),
         "matrix_columns": lambda: plotting.matrix_columns(qt.from_axis_angle(z, 1.3)),
         "drift_figure": lambda: plotting.drift_figure(
             compare.drift_experiment(steps=2000, every=100),

@@ -90,3 +90,19 @@ def test_exponential_series_closes_in_on_exp():
     assert gaps[-1] < 1e-4 and gaps[-1] < gaps[6] < gaps[3]   # the sums close in
     arc = drawn["arc"].get_xydata()
     assert np.allclose(arc[-1], star)
+
+
+def test_constant_rate_trails_circle_the_world_rate():
+    q0, w_b = qt.from_euler("ZYX", [0.4, 0.3, -0.2]), np.array([0.2, 0.5, 1.0])
+    drawn = lines(plotting.constant_rate_trails(q0, w_b, 2.5))
+    w_w = qt.rotate(q0, w_b)
+    axis = np.array(drawn["world rate"].get_data_3d())[:, -1]
+    assert np.allclose(np.cross(axis, w_w), 0.0, atol=1e-12)
+    end = qt.mul(q0, qt.exp(qt.pure(w_b * 2.5 / 2)))
+    for j, name in enumerate("xyz"):
+        trail = np.array(drawn[f"trail {name}"].get_data_3d()).T
+        along = trail @ (w_w / np.linalg.norm(w_w))
+        assert np.ptp(along) < 1e-12                     # a circle about the world rate
+        assert np.allclose(trail[0], qt.rotate(q0, np.eye(3)[j]))
+        assert np.allclose(trail[-1], qt.rotate(end, np.eye(3)[j]))
+        assert np.allclose(np.array(drawn[f"end {name}"].get_data_3d())[:, -1], trail[-1])

@@ -22,6 +22,7 @@ from ._figures_perpendicular import perpendicular_turn
 from ._figures_algebra import pure_products
 from ._figures_matrix_columns import matrix_columns
 from ._figures_exponential import exponential_series
+from ._figures_rates import constant_rate_trails
 from ._figures_turns import (cover_picture, double_cover_body, gimbal_axes, nose_paths,
                              turns_do_not_commute)
 
@@ -36,4 +37,5 @@ __all__ = ["unit_circle", "rotor_product", "wrapped_angle",
            "readback_figure", "drift_figure",
            "turns_do_not_commute", "double_cover_body", "gimbal_axes", "nose_paths",
            "cover_picture", "first_order_spiral", "perpendicular_turn", "pure_products",
-           "matrix_columns", "exponential_series"]
+           "matrix_columns", "exponential_series",
+           "constant_rate_trails"]
