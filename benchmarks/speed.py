@@ -31,6 +31,7 @@ import quaternion as npq
 from scipy.spatial.transform import Rotation, Slerp
 
 from rotors import quaternion as qt
+from rotors.quaternion._algebra import _rotated  # the rotation formula, unchecked
 
 SIZES = (1, 1_000, 1_000_000)
 
@@ -45,7 +46,37 @@ class Case:
     theirs: Callable[[], object]
     reference: str
     inputs: tuple[np.ndarray, ...]
-    target: float | None = None  # the design's target ratio at this size, if it sets one
+
+
+def target(case: Case, n: int) -> float | None:
+    """The design's target ratio for ``case`` at batch size ``n`` (``design.md``, "Targets").
+
+    One call: at most 1x scipy's single call, and 2x numpy-quaternion for the products and
+    curves it has (float arrays in and out). At 10^6: rotate 0.5x scipy paired and 1x for one
+    rotation of many vectors, mul 3x numpy-quaternion, every conversion 1x scipy; at 10^3 the
+    paired rotation 0.5x. The indented rows (the plain-numpy forms) and the bare
+    quaternion-dtype product have no target; they show where a floor lies.
+    """
+    if case.name.startswith(" ") or case.reference == "npq, quaternion dtype":
+        return None
+    peer_npq = case.reference.startswith("npq")
+    if n == 1:
+        if peer_npq:
+            return 2.0 if case.function in ("mul", "exp", "log", "slerp") else None
+        return 1.0
+    if case.name == "rotate, paired":
+        return 0.5
+    if n == 1_000_000:
+        if case.function == "mul" and peer_npq:
+            return 3.0
+        if case.name == "rotate, one q, n v" or case.function in CONVERSIONS:
+            return 1.0
+    return None
+
+
+#: The functions the design's "every conversion at 10^6 at most 1x scipy" covers.
+CONVERSIONS = ("to_matrix", "from_matrix", "from_euler", "to_euler", "from_rotvec", "to_rotvec",
+               "from_mrp", "to_mrp", "mean", "align_vectors")
 
 
 CLOCKS = {"cpu": time.process_time, "wall": time.perf_counter}
@@ -114,18 +145,17 @@ def cases(n: int, rng: np.random.Generator) -> Iterator[Case]:
 
     if single:
         yield Case("rotate, single", "rotate", lambda: qt.rotate(q, v),
-                   lambda: Rotation.from_quat(q, scalar_first=True).apply(v), "scipy", (q, v), 1.0)
+                   lambda: Rotation.from_quat(q, scalar_first=True).apply(v), "scipy", (q, v))
     else:
         yield Case("rotate, paired", "rotate", lambda: qt.rotate(q, v),
-                   lambda: Rotation.from_quat(q, scalar_first=True).apply(v), "scipy", (q, v), 0.5)
+                   lambda: Rotation.from_quat(q, scalar_first=True).apply(v), "scipy", (q, v))
         columns = [*q.T, *v.T]
-        yield Case("  its formula alone", "rotate", lambda: qt._rotated(*columns),
+        yield Case("  its formula alone", "rotate", lambda: _rotated(*columns),
                    lambda: Rotation.from_quat(q, scalar_first=True).apply(v),
                    "scipy; 44 numpy operations, no checks", (q, v))
         q1 = q[0]
         yield Case("rotate, one q, n v", "rotate", lambda: qt.rotate(q1, v),
-                   lambda: Rotation.from_quat(q1, scalar_first=True).apply(v), "scipy", (q1, v),
-                   1.0 if big else None)
+                   lambda: Rotation.from_quat(q1, scalar_first=True).apply(v), "scipy", (q1, v))
         matrix = qt.to_matrix(q1)
         yield Case("  its product alone", "rotate", lambda: matrix @ v.T,
                    lambda: Rotation.from_quat(q1, scalar_first=True).apply(v),
@@ -133,15 +163,13 @@ def cases(n: int, rng: np.random.Generator) -> Iterator[Case]:
     pq, qq = npq.as_quat_array(p), npq.as_quat_array(q)
     yield Case("mul", "mul", lambda: qt.mul(p, q),
                lambda: npq.as_float_array(npq.as_quat_array(p) * npq.as_quat_array(q)),
-               "npq, float arrays", (p, q), 3.0 if big else None)
+               "npq, float arrays", (p, q))
     yield Case("mul", "mul", lambda: qt.mul(p, q), lambda: pq * qq, "npq, quaternion dtype",
-               (p, q), 3.0 if big else None)
+               (p, q))
     yield Case("to_matrix", "to_matrix", lambda: qt.to_matrix(q),
-               lambda: Rotation.from_quat(q, scalar_first=True).as_matrix(), "scipy", (q,),
-               1.0 if big else None)
+               lambda: Rotation.from_quat(q, scalar_first=True).as_matrix(), "scipy", (q,))
     yield Case("from_matrix", "from_matrix", lambda: qt.from_matrix(R),
-               lambda: Rotation.from_matrix(R).as_quat(scalar_first=True), "scipy", (R,),
-               1.0 if big else None)
+               lambda: Rotation.from_matrix(R).as_quat(scalar_first=True), "scipy", (R,))
     yield Case("from_axis_angle", "from_axis_angle", lambda: qt.from_axis_angle(axis, angle),
                lambda: Rotation.from_rotvec(
                    axis / np.linalg.norm(axis, axis=-1, keepdims=True) * np.asarray(angle)[..., None]
@@ -166,7 +194,7 @@ def cases(n: int, rng: np.random.Generator) -> Iterator[Case]:
         yield Case("slerp", "slerp", lambda: qt.slerp(u, w, t),
                    lambda: npq.as_float_array(npq.slerp_evaluate(npq.as_quat_array(u),
                                                                  npq.as_quat_array(w), t)),
-                   "npq slerp_evaluate, float arrays", (u, w, t), 2.0)
+                   "npq slerp_evaluate, float arrays", (u, w, t))
     yield from _reuse_cases(n, rng, q, u, w, v, R, single, big)
     yield Case("exp", "exp", lambda: qt.exp(small),
                lambda: npq.as_float_array(np.exp(npq.as_quat_array(small))), "npq np.exp",
@@ -182,12 +210,11 @@ def cases(n: int, rng: np.random.Generator) -> Iterator[Case]:
 def _reuse_cases(n: int, rng: np.random.Generator, q: np.ndarray, u: np.ndarray, w: np.ndarray,
                  v: np.ndarray, R: np.ndarray, single: bool, big: bool) -> Iterator[Case]:
     """The functions a scipy user reaches for first (issue 18), against their peers."""
-    one = 1.0 if single or big else None  # the design: single calls and 10^6 at most 1x scipy
     r_u = Rotation.from_quat(u, scalar_first=True)
     mrp = r_u.as_mrp()
     yield Case("identity", "identity", lambda: qt.identity(() if single else n),
                lambda: Rotation.identity(None if single else n).as_quat(scalar_first=True),
-               "scipy", (), one)
+               "scipy", ())
     yield Case("random", "random", lambda: qt.random(() if single else n, rng=1),
                lambda: Rotation.random(None if single else n, rng=1).as_quat(scalar_first=True),
                "scipy", ())
@@ -200,21 +227,21 @@ def _reuse_cases(n: int, rng: np.random.Generator, q: np.ndarray, u: np.ndarray,
     yield Case("same_rotation", "same_rotation", lambda: qt.same_rotation(u, w),
                lambda: r_u.approx_equal(Rotation.from_quat(w, scalar_first=True)), "scipy", (u, w))
     yield Case("from_mrp", "from_mrp", lambda: qt.from_mrp(mrp),
-               lambda: Rotation.from_mrp(mrp).as_quat(scalar_first=True), "scipy", (mrp,), one)
+               lambda: Rotation.from_mrp(mrp).as_quat(scalar_first=True), "scipy", (mrp,))
     yield Case("to_mrp", "to_mrp", lambda: qt.to_mrp(u),
-               lambda: Rotation.from_quat(u, scalar_first=True).as_mrp(), "scipy", (u,), one)
+               lambda: Rotation.from_quat(u, scalar_first=True).as_mrp(), "scipy", (u,))
     b = rng.normal(size=v.shape)
     if single:
         yield Case("from_two_vectors", "from_two_vectors", lambda: qt.from_two_vectors(v, b),
                    lambda: Rotation.align_vectors(b[None], v[None])[0].as_quat(scalar_first=True),
-                   "scipy align_vectors, one pair", (v, b), one)
+                   "scipy align_vectors, one pair", (v, b))
     else:
         yield Case("mean", "mean", lambda: qt.mean(u),
                    lambda: Rotation.from_quat(u, scalar_first=True).mean().as_quat(scalar_first=True),
-                   "scipy Rotation.mean", (u,), one)
+                   "scipy Rotation.mean", (u,))
         yield Case("align_vectors", "align_vectors", lambda: qt.align_vectors(v, b),
                    lambda: Rotation.align_vectors(b, v)[0].as_quat(scalar_first=True),
-                   "scipy align_vectors(b, a)", (v, b), one)
+                   "scipy align_vectors(b, a)", (v, b))
         yield Case("from_matrix orthonorm.", "from_matrix",
                    lambda: qt.from_matrix(R, orthonormalize=True),
                    lambda: Rotation.from_matrix(R).as_quat(scalar_first=True), "scipy", (R,))
@@ -263,8 +290,9 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=7, help="repeats, best taken (default 7)")
     parser.add_argument("--only", nargs="+", default=[""], metavar="WORD",
                         help="run only the cases whose name starts with one of these words")
-    parser.add_argument("--clock", choices=sorted(CLOCKS), default="cpu",
-                        help="cpu: processor time of this process (default); wall: elapsed time")
+    parser.add_argument("--clock", choices=sorted(CLOCKS), default="wall",
+                        help="wall: elapsed time, as a user feels it (default); cpu: processor "
+                             "time of this process, for a shared machine")
     args = parser.parse_args()
     rng = np.random.default_rng(2018)
     print(f"best of {args.repeat} ({args.clock} clock), rotors, reference and floor timed alternately; "
@@ -292,15 +320,16 @@ def main() -> None:
             t_ours, t_ref, t_floor = best_times([case.ours, case.theirs, floor], args.repeat, args.clock)
             ratio = t_ours / t_ref
             verdict = ""
-            if case.target is not None:
-                if ratio <= case.target:
+            goal = target(case, n)
+            if goal is not None:
+                if ratio <= goal:
                     met += 1
                     verdict = " [ok]"
                 else:
                     missed.append(f"{case.name} n={n:,}")
                     verdict = " [MISSED]"
-            target = "" if case.target is None else f"≤{case.target:g}"
-            print(f"{case.name:22} {n:>9,} {_ms(t_ours)} {_ms(t_ref)} {ratio:6.2f} {target:>6}"
+            shown_goal = "" if goal is None else f"≤{goal:g}"
+            print(f"{case.name:22} {n:>9,} {_ms(t_ours)} {_ms(t_ref)} {ratio:6.2f} {shown_goal:>6}"
                   f" {_ms(t_floor)} {t_ours / t_floor:6.1f}  {case.reference}{verdict}")
     print()
     print(f"{met} of {met + len(missed)} targets met" + (f"; missed: {', '.join(missed)}" if missed else ""))

@@ -233,6 +233,32 @@ def nonzero_rows(arr: FloatArray, name: str, what: str) -> tuple[FloatArray, Int
     return _scaled(arr, largest)
 
 
+def one_scaled_row(x: object, width: int) -> list[float] | None:
+    """Return the :func:`row_scaled` mantissa of one finite, nonzero element as Python floats,
+    when ``x`` is a float64 array of shape (width,) with normal scale; else None.
+
+    The lean path of a single call: the same checks and the same bits as :func:`nonzero_rows`
+    on one row, without array operations. Every other input (a list, a batch, a zero row, NaN
+    or a scale near the float limits) returns None, for the general path to convert, check
+    and report.
+    """
+    if type(x) is not np.ndarray or x.shape != (width,) or x.dtype != np.float64:
+        return None
+    row = x.tolist()
+    if sum(row) * 0.0 != 0.0:  # NaN or inf in the row (or a sum that overflows)
+        return None
+    largest = max(map(abs, row))
+    if largest == 0.0:
+        return None
+    power = math.frexp(largest)[1]
+    if not -1000 < power < 1000:  # pragma: no mutate -- the general path scales alike
+        return None
+    if power == 0:  # largest in [0.5, 1), as for most unit quaternions: the row itself
+        return row
+    scale = 2.0**-power
+    return [c * scale for c in row]
+
+
 def nonzero_quaternion(q: ArrayLike, name: str = "q") -> tuple[FloatArray, IntArray]:
     """Return a finite (..., 4) ``q`` as (mantissa, exponent) rows; ValueError on a zero
     quaternion."""

@@ -530,3 +530,26 @@ def test_lerp_and_nlerp_refuse_bad_input(method):
 def test_nlerp_refuses_a_chord_through_zero():
     with pytest.raises(ValueError, match="chord"):
         qt.nlerp(Q_START, -Q_START, 0.5)
+
+
+@pytest.mark.parametrize("scale", [1.0, 2.0**-1060, 2.0**-600, 3e150, 2.0**1020])
+def test_one_call_of_slerp_gives_the_bits_of_a_batch_at_any_length(scale):
+    ends = scale * rng.normal(size=(2, 4))
+    t = float(rng.uniform())
+    batch = qt.slerp(ends[0][None], ends[1][None], np.array([t]))[0]
+    np.testing.assert_array_equal(qt.slerp(ends[0], ends[1], t), batch)
+    np.testing.assert_array_equal(qt.slerp(ends[0], ends[1], np.float64(t)), batch)
+
+
+@pytest.mark.parametrize("q0, q1, t, message", [
+    (np.zeros(4), np.array([1.0, 0, 0, 0]), 0.5, "q0 is the zero quaternion"),
+    (np.array([1.0, 0, 0, 0]), np.array([np.nan, 0, 0, 0]), 0.5, "q1 contains NaN"),
+    (np.array([1.0, 0, 0, 0]), np.array([np.inf, 0, 0, 0]), 0.5, "q1 contains NaN"),
+    (np.array([1.0, 0, 0, 0]), np.array([0.0, 1, 0, 0]), math.inf, "t contains NaN"),
+    (np.array([1.0, 0, 0]), np.array([0.0, 1, 0, 0]), 0.5, "q0 must have shape"),
+])
+def test_one_call_of_slerp_refuses_what_a_batch_refuses(q0, q1, t, message):
+    with pytest.raises(ValueError, match=message):
+        qt.slerp(q0, q1, t)
+    with pytest.raises(ValueError, match=message.replace("q0 is", r"q0\[0\] is")):
+        qt.slerp(q0[None], q1[None], np.array([t]))

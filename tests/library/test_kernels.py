@@ -90,7 +90,9 @@ SLACK = 16 * 1024  # the Python objects of a call; a block-long temporary is 4 t
 
 
 BLOCK_BYTES = 8 * _blocks.BLOCK_ROWS
-ROTATE_TEMPORARIES = 16  # the formula's block-long temporaries alive at once (15 measured)
+# the formula's block-long temporaries alive at once (15 measured), and the 7 input columns
+# (q's 4 and v's 3) copied out of each block so that the formula reads contiguous memory
+ROTATE_TEMPORARIES = 16 + 7
 
 
 def _allocated_beyond_the_result(call):

@@ -18,6 +18,7 @@ quotient :math:`\sin(x)/x` is evaluated as written (it has no cancellation) with
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -365,13 +366,17 @@ def _slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike, *, short: bool) -> FloatA
     the two ends changes sign. The formula has no division by a small number unless the ends
     are nearly opposite (:math:`\Omega` near :math:`\pi`).
     """
+    formula = _SLERP_SHORT if short else _SLERP_ALONG
+    one_a, one_b = _checks.one_scaled_row(q0, 4), _checks.one_scaled_row(q1, 4)
+    if one_a and one_b and isinstance(t, float) and math.isfinite(t):  # one element: lean
+        return _blocks.one(formula, 4, [*one_a, *one_b, float(t)])[0]
     a, _ = _checks.nonzero_quaternion(q0, "q0")  # rows scaled by powers of two, normalised
     b, _ = _checks.nonzero_quaternion(q1, "q1")  # by the formula
     tt = _checks.finite(t, "t")
     ends = _checks.batch_shape(a.shape[:-1], b.shape[:-1], names="q0 and q1")
     _checks.batch_shape(ends, tt.shape, names="q0, q1 and t")
     shape, rows = _blocks.broadcast_rows((a, b, tt[..., None]), "q0, q1 and t")
-    out, _ = _blocks.apply(_SLERP_SHORT if short else _SLERP_ALONG, 4, rows)
+    out, _ = _blocks.apply(formula, 4, rows)
     return out.reshape(shape + (4,))
 
 
