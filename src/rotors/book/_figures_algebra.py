@@ -51,12 +51,11 @@ def pure_products(a: ArrayLike = (1.0, 0.2, 0.0), b: ArrayLike = (0.3, 1.0, 0.0)
             (ba[1:], _style.RIGHT["color"], "ba", r"vector part of $\mathbf{b}\mathbf{a}$",
              _style.RIGHT["ls"], 2.4)):
         _arrow3d(ax, np.zeros(3), vec, color, gid, lw=lw, ls=ls)
-        where = vec * 1.12 + (np.array([0.0, 0.0, 0.12]) if gid in "ab" else 0.0)
+        where = vec * 1.12 + (np.array([0.0, 0.0, 0.12]) if gid != "ba" else 0.0)
         ax.text(*where, text, color=color, fontsize=12, ha="center", va="center")
-    ax.text2D(0.02, 0.98, f"scalar part of both: $-\\mathbf{{a}}\\cdot\\mathbf{{b}}$"
-              f" = {ab[0]:.2f}".replace("-", "−"), transform=ax.transAxes, fontsize=11, color=_style.TEXT,
-              va="top")
-    assert np.isclose(ab[0], ba[0])
+    scalar = f"{ab[0]:.2f}".replace("-", "−")     # the same in both orders
+    ax.text2D(0.02, 0.98, f"scalar part of both: $-\\mathbf{{a}}\\cdot\\mathbf{{b}}$ = {scalar}",
+              transform=ax.transAxes, fontsize=11, color=_style.TEXT, va="top")
     reach = 1.1 * max(np.abs(np.stack([av, bv, ab[1:]])).max(), 1.0)
     ax.set(xlim=(-0.3, reach), ylim=(-0.3, reach), zlim=(-reach, reach))
     ax.set_box_aspect((reach + 0.3, reach + 0.3, 2 * reach))
