@@ -63,5 +63,8 @@ def pure_products(a: ArrayLike = (1.0, 0.2, 0.0), b: ArrayLike = (0.3, 1.0, 0.0)
     ax.set_ylabel("y", fontsize=11)
     ax.set_zlabel("z", fontsize=11)
     ax.tick_params(labelsize=9)
+    ax.set_xticks([0.0, 1.0])
+    ax.set_yticks([0.0, 1.0])
+    ax.set_zticks([-1.0, 0.0, 1.0])
     ax.view_init(elev=18, azim=-58)
     return fig
