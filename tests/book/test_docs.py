@@ -8,6 +8,7 @@ import importlib
 import pkgutil
 import re
 import tomllib
+from pathlib import Path
 
 import pytest
 import yaml
@@ -38,13 +39,19 @@ def test_examples_give_the_outputs_they_show(name):
     assert failures(test) == []
 
 
-@pytest.mark.parametrize("module", MODULES)
-def test_docstring_examples_are_exact(module):
-    """Run each module's doctests with no option beyond whitespace, whatever pytest's config says."""
-    tests = doctest.DocTestFinder().find(importlib.import_module(module))
-    tests = [test for test in tests if not is_mutant_copy(test.name)]  # (see conftest.py)
-    problems = [f for test in tests for f in failures(test)]
-    assert problems == []
+def test_every_module_with_examples_is_where_pytest_collects_doctests():
+    """Every module of the package that has examples lies under ``src/rotors`` (a testpath,
+    where ``--doctest-modules`` collects them); mutmut's copies of a function are left out
+    (see conftest.py)."""
+    documented = []
+    for module in MODULES:
+        mod = importlib.import_module(module)
+        tests = [t for t in doctest.DocTestFinder().find(mod)
+                 if t.examples and not is_mutant_copy(t.name)]
+        if tests:
+            documented.append(module)
+            assert Path(mod.__file__).resolve().is_relative_to(ROOT / "src" / "rotors"), module
+    assert "rotors.book._player" in documented and "rotors.planar" in documented
 
 
 def test_public_functions_have_examples():
@@ -59,6 +66,10 @@ def test_public_functions_have_examples():
 
 
 def test_pytest_runs_doctests_exactly():
+    """The docstring examples run once, as pytest's own doctest items (``--doctest-modules`` on
+    ``src/rotors``, every module of the package, the book's included), with no option beyond
+    whitespace: no NUMBER (it lets wrong digits, -0. and errors of a few percent pass), no
+    ELLIPSIS (it hides output)."""
     config = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["pytest"]["ini_options"]
     assert config["doctest_optionflags"].split() == ["NORMALIZE_WHITESPACE"]
     assert "--doctest-modules" in config["addopts"].split()

@@ -461,6 +461,7 @@ def test_a_notebook_without_markdown_left_loses_the_empty_cell(tmp_path):
     assert notebook.cells[0].source == "(sec-half)="  # the input is not modified
 
 
+@pytest.mark.notebooks  # JupyterLab's environment, not the package: left out of `make quick`
 def test_jupyterlab_has_the_myst_renderer_enabled():
     """``make lab``: jupyterlab-myst is installed, at the pinned version, and enabled.
 
