@@ -47,6 +47,7 @@ fix the code, and run `make fuzz` again. Until then Hypothesis keeps the example
 .hypothesis/ and replays it first in every `make fuzz`."""
 
 ROOT = Path(__file__).resolve().parents[1]
+ARCHIVE = "rotors-notebooks.zip"  # the book's archive of every notebook, the wheel and the pins
 
 
 @dataclass(frozen=True)
@@ -150,12 +151,21 @@ def book(tmp_path_factory: pytest.TempPathFactory) -> Book:
 
 
 @pytest.fixture(scope="session")
-def executions(tmp_path_factory: pytest.TempPathFactory) -> dict:
-    """Every chapter executed once per test run, outside the repository, each in a fresh kernel
-    with the proof recorder installed (``tests/executions.py``)."""
+def executions(book: Book, tmp_path_factory: pytest.TempPathFactory) -> dict:
+    """Every notebook of the book's archive executed once per test run, from the unpacked
+    archive outside the repository, each in a fresh kernel with the proof recorder installed
+    (``tests/executions.py``): the proof-recorder tests and the archive test read this one run."""
     from .executions import execute_chapters
 
-    return shared_once(tmp_path_factory, "executions", execute_chapters)
+    def compute(folder: Path) -> dict:
+        import zipfile
+
+        with zipfile.ZipFile(book.html / ARCHIVE) as archive:
+            archive.extractall(folder / "bundle")
+        return {"unpacked": str(folder / "bundle" / "rotors-notebooks"),
+                "chapters": execute_chapters(folder, folder / "bundle" / "rotors-notebooks")}
+
+    return shared_once(tmp_path_factory, "executions", compute)
 
 
 def pytest_terminal_summary(terminalreporter, exitstatus, config) -> None:

@@ -1,16 +1,22 @@
-"""One execution of every chapter for the proof recorder, which needs more than the book's outputs.
+"""One execution of every exported notebook, shared by the proof recorder and the archive test.
 
 The book build (fixture ``book``) executes each chapter in a fresh kernel, and the tests that
-only need its outputs read them from its jupyter-cache. The proof recorder needs an execution
-of its own (fixture ``executions``, once per test run), in a fresh kernel working in an empty
-folder outside the repository:
+only need its outputs read them from its jupyter-cache. Two checks need more than those
+outputs, and share one more execution of each chapter (fixture ``executions``, once per test
+run): the notebook the book's archive offers (``rotors-notebooks.zip``: the chapter's code
+cells after a guard cell), run from the unpacked archive, outside the repository, in a fresh
+kernel with the installed package, where
 
 - every ``symbolic.is_identity`` call is recorded as it runs (where it was
   called from, whether SymPy had already built its two sides into the same expression, its
   verdict). A first cell, added to the notebook for this run only, wraps the checker in the
-  kernel; a last cell prints the records. Neither is kept in the executed notebook.
+  kernel; a last cell prints the records and the file ``rotors`` was imported from. Neither
+  is kept in the executed notebook, and a record's cell counts the chapter's code cells (the
+  archive's guard cell before them is not one);
+- every error and everything written to stderr is kept, for the archive test
+  (``test_the_notebook_runs_from_the_unpacked_archive``).
 
-The chapters are executed two at a time (one kernel per core), each in a process of its own
+The notebooks are executed two at a time (one kernel per core), each in a process of its own
 (``python tests/executions.py NOTEBOOK OUT FOLDER``).
 """
 
@@ -77,12 +83,14 @@ def recorder_cells():
 
     first = "\n\n".join([inspect.getsource(structural), inspect.getsource(install_recorder),
                          "_rotors_records = install_recorder()\ndel structural, install_recorder"])
-    last = f"import json as _json\nprint({MARK!r} + _json.dumps(_rotors_records))"
+    last = (f"import json as _json, rotors as _rotors\n"
+            f"print({MARK!r} + _json.dumps([_rotors_records, _rotors.__file__]))")
     return [nbformat.v4.new_code_cell(source, metadata={"tags": [TAG]}) for source in (first, last)]
 
 
-def run_one(notebook: Path, out: Path, folder: Path, timeout: int = 300) -> dict:
-    """Execute one notebook with the recorder in a fresh kernel working in ``folder``."""
+def run_one(notebook: Path, out: Path, folder: Path, timeout: int = 300, skip: int = 1) -> dict:
+    """Execute one notebook with the recorder in a fresh kernel working in ``folder``; its
+    first ``skip`` code cells (the archive's guard) are not the chapter's."""
     import nbformat
     from nbclient import NotebookClient
     from nbclient.exceptions import CellExecutionError
@@ -99,39 +107,38 @@ def run_one(notebook: Path, out: Path, folder: Path, timeout: int = 300) -> dict
         failure = str(error)[-3000:]
     seconds = time.perf_counter() - start
     printed = "".join(o.get("text", "") for o in nb.cells[-1].get("outputs", []))
-    raw = json.loads(printed.split(MARK, 1)[1]) if MARK in printed else None
+    raw, imported = json.loads(printed.split(MARK, 1)[1]) if MARK in printed else (None, None)
     nb.cells = [cell for cell in nb.cells if TAG not in cell.metadata.get("tags", [])]
     code = [cell for cell in nb.cells if cell.cell_type == "code"]
-    index_of = {cell.execution_count: i for i, cell in enumerate(code) if cell.execution_count}
+    index_of = {cell.execution_count: i - skip for i, cell in enumerate(code)
+                if cell.execution_count and i >= skip}
     records = None if raw is None else [
         {"cell": index_of.get(count), "line": line, "identical": identical, "result": result}
         for count, line, identical, result in raw]
+    errors = [output for cell in code for output in cell.get("outputs", [])
+              if output.output_type == "error"
+              or (output.output_type == "stream" and output.name == "stderr")]
     nbformat.write(nb, out)
-    return {"notebook": str(out), "records": records, "failure": failure, "seconds": seconds}
+    return {"notebook": str(out), "records": records, "failure": failure, "seconds": seconds,
+            "errors": errors, "rotors": imported}
 
 
-def execute_chapters(folder: Path, jobs: int | None = None) -> dict:
-    """Write every chapter that is a notebook as ``.ipynb`` (jupytext: exactly its code cells)
-    and execute each once, ``jobs`` at a time (one per core), in an empty folder outside the
-    repository: ``{stem: {"notebook", "records", "failure", "seconds"}}``."""
-    import jupytext
-
-    export, executed, elsewhere = folder / "export", folder / "executed", folder / "elsewhere"
-    for path in (export, executed, elsewhere):
-        path.mkdir(parents=True, exist_ok=True)
-    for source in sorted((ROOT / "chapters").glob("*.md")):
-        notebook = jupytext.read(source)
-        if "kernelspec" in notebook.metadata and any(c.cell_type == "code" for c in notebook.cells):
-            jupytext.write(notebook, export / f"{source.stem}.ipynb", fmt="ipynb")
-    notebooks = sorted(export.glob("*.ipynb"), key=lambda p: p.stat().st_size, reverse=True)
+def execute_chapters(folder: Path, unpacked: Path, jobs: int | None = None) -> dict:
+    """Execute every notebook of the unpacked archive ``unpacked`` once, ``jobs`` at a time
+    (one per core), each in a fresh kernel working in that folder, outside the repository:
+    ``{stem: {"notebook", "records", "failure", "seconds", "errors", "rotors"}}``."""
+    executed = folder / "executed"
+    executed.mkdir(parents=True, exist_ok=True)
+    notebooks = sorted(unpacked.glob("*.ipynb"), key=lambda p: p.stat().st_size, reverse=True)
     jobs = jobs or int(os.environ.get("ROTORS_BOOK_JOBS") or os.cpu_count() or 1)
 
     def run(notebook: Path) -> tuple[str, dict]:
         out = executed / notebook.name
-        proc = subprocess.run([sys.executable, __file__, str(notebook), str(out), str(elsewhere)],
-                              cwd=elsewhere, capture_output=True, text=True)
+        proc = subprocess.run([sys.executable, __file__, str(notebook), str(out), str(unpacked)],
+                              cwd=unpacked, capture_output=True, text=True)
         if proc.returncode != 0:
             return notebook.stem, {"notebook": None, "records": None, "seconds": None,
+                                   "errors": None, "rotors": None,
                                    "failure": (proc.stdout + proc.stderr)[-3000:]}
         return notebook.stem, json.loads(proc.stdout.strip().splitlines()[-1])
 

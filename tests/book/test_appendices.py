@@ -155,6 +155,7 @@ def test_the_conventions_code_fits_the_column():
             assert len(line) <= 79, line
 
 
+@pytest.mark.book
 @pytest.mark.notebooks
 def test_the_conventions_checks_run_on_different_sides(executions):
     page = read_chapter(CONVENTIONS)

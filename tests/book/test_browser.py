@@ -5,7 +5,13 @@ visit; every request that is not to the local test server is blocked and recorde
 is opened in the light theme (a first visit: nothing stored, the system prefers light), in the
 dark theme (the state the theme's switch stores: localStorage ``mode``/``theme`` = ``dark``) and
 at a phone's width (390 px), and a full-page screenshot of each is saved under the tests' output
-folder (or ``$ROTORS_SCREENSHOTS``), with ``page-weights.txt`` (bytes each page loads).
+folder (or ``$ROTORS_SCREENSHOTS``), with ``page-weights.txt`` (bytes each page loads) and
+``screenshots.json`` (which file is which visit).
+
+Each page's checks are one class (``TestPage...``, made below from ``PageChecks``), so that
+pytest-xdist's ``--dist loadscope`` hands whole pages to the workers: each worker has one
+Chromium, and loads each of its pages once per theme and width, every check of that visit
+reading the one load.
 
 Without Chromium these tests are skipped with the command that enables them; with
 ``ROTORS_REQUIRE_BROWSER=1`` (set by ``.ci/run``) a missing browser is a failure.
@@ -325,20 +331,46 @@ class Site:
         return self.anchors[file]
 
 
+def shared_folder(tmp_path_factory) -> Path:
+    """The screenshots' folder, one for the run: ``$ROTORS_SCREENSHOTS``, or beside the xdist
+    workers' own temporary folders (one folder however many workers took pages)."""
+    if os.environ.get("ROTORS_SCREENSHOTS"):
+        return Path(os.environ["ROTORS_SCREENSHOTS"])
+    root = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        root = root.parent
+    return root / "screenshots"
+
+
+def merge_into(path: Path, entries: dict[str, object]) -> dict[str, object]:
+    """``entries`` added to the JSON object in ``path`` (under a lock: several workers write)."""
+    import fcntl
+
+    with open(path.with_suffix(".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        merged = json.loads(path.read_text(encoding="utf-8")) if path.is_file() else {}
+        merged.update(entries)
+        path.write_text(json.dumps(merged, indent=1, sort_keys=True), encoding="utf-8")
+    return merged
+
+
 @pytest.fixture(scope="module")
 def site(request, tmp_path_factory):
     require_browser()
     book = request.getfixturevalue("book")
     assert book.returncode == 0, book.log[-3000:]
-    shots = Path(os.environ["ROTORS_SCREENSHOTS"]) if os.environ.get("ROTORS_SCREENSHOTS") \
-        else tmp_path_factory.mktemp("screenshots")
+    shots = shared_folder(tmp_path_factory)
     shots.mkdir(parents=True, exist_ok=True)
     s = Site(book.html, shots)
     yield s
-    weights = page_weights(s)
+    weights = merge_into(shots / "page-weights.json", {
+        name: [size, top] for name, size, top in page_weights(s)})
     (shots / "page-weights.txt").write_text("".join(
         f"{size / 2**20:7.2f} MB  {name}: " + ", ".join(f"{f} {b / 2**10:.0f} kB" for b, f in top)
-        + "\n" for name, size, top in weights), encoding="utf-8")
+        + "\n" for name, (size, top) in sorted(weights.items(), key=lambda w: -w[1][0])),
+        encoding="utf-8")
+    merge_into(shots / "screenshots.json", {
+        f"{v.page} {v.mode} {v.width}": str(v.screenshot) for v in s.visits.values()})
     print(f"\nscreenshots and page weights in {shots}")
     s.close()
 
@@ -368,156 +400,171 @@ def directives(source: str, *names: str) -> int:
     return len(re.findall(pattern, source, flags=re.M))
 
 
-@pytest.mark.parametrize("mode", MODES)
-@pytest.mark.parametrize("name", PAGES)
-def test_page_is_clean(site, name, mode):
-    """No console error, no uncaught exception, no failed or off-machine request."""
-    visit = site.visit(name, mode)
-    assert visit.console_errors == []
-    assert visit.page_errors == []
-    assert visit.blocked == [], "requests that would leave the machine"
-    assert visit.failed == []
-    expected = ("light", "auto") if mode == "light" else ("dark", "dark")
-    assert (visit.report["theme"], visit.report["mode"]) == expected
-
-
-@pytest.mark.parametrize("mode", MODES)
-@pytest.mark.parametrize("name", PAGES)
-def test_every_formula_is_typeset(site, name, mode):
-    report = site.visit(name, mode).report
-    assert report["untypeset"] == []
-    assert report["containers"] >= report["sources"]
-    assert report["merrors"] == [], "MathJax reported errors"
-    assert report["raw"] == [], "TeX left untypeset in the text"
-    if name.startswith("chapters/") and directives(source_of(name), "prf:theorem"):
-        assert report["sources"] > 10
-
-
-@pytest.mark.parametrize("mode", MODES)
-@pytest.mark.parametrize("name", PAGES)
-def test_every_image_and_animation_loads(site, name, mode):
-    report = site.visit(name, mode).report
-    assert report["broken"] == [], "images that did not load"
-    for animation in report["animations"]:
-        assert animation["loaded"], animation
-        assert animation["slider"], f"animation {animation['id']} has no frame slider"
-        assert animation["buttons"] == ["Previous frame", "Play", "Next frame"], animation
-        assert abs(animation["slider_width"] - animation["image_width"]) < 0.2 * animation[
-            "image_width"], "the slider is about as wide as the image"
-        assert animation["frames"] > 1
-        assert animation["frames_loaded"] == animation["frames"]
-
-
-@pytest.mark.parametrize("name", PAGES)
-def test_every_scene_is_drawn(site, name):
-    report = site.visit(name).report
-    assert all(scene["drawn"] for scene in report["scenes"]), report["scenes"]
-    if re.search(r"\bscenes\.\w+\(", source_of(name)):  # a cell calls a scene function
-        assert report["scenes"], "the chapter calls a scene, and none is on the page"
-
-
-@pytest.mark.parametrize("name", PAGES)
-def test_no_display_is_wider_than_its_box_at_1280_px(site, name):
-    assert site.visit(name).report["wide_displays"] == []
-
-
-@pytest.mark.parametrize("name", PAGES)
-def test_theorem_proof_exercise_and_figure_boxes_are_drawn(site, name):
-    """Each box the source opens is on the page, drawn (not collapsed to nothing)."""
-    source = source_of(name)
-    counts = site.visit(name).report["counts"]
-    expected = {
-        "theorem": directives(source, "prf:theorem"),
-        "proof_boxes": directives(source, *(f"prf:{kind}" for kind in PROOF_KINDS)),
-        "exercise": directives(source, "exercise", "exercise-start"),
-        "solution": directives(source, "solution", "solution-start"),
-        "figure": len(re.findall(r"^\s*:?name:\s*fig-", source, flags=re.M)),
-    }
-    for kind, number in expected.items():
-        assert counts[kind] == {"all": number, "visible": number}, kind
-    assert counts["figure_with_caption"]["all"] == expected["figure"], "a figure lacks a caption"
-
-
 PROOF_KINDS = ("theorem", "proof", "lemma", "corollary", "proposition", "definition", "axiom",
                "remark", "conjecture", "criterion", "example", "property", "observation",
                "algorithm", "assumption", "notation")
 
 
-@pytest.mark.parametrize("name", [p for p in PAGES if directives(source_of(p), "solution",
-                                                                 "solution-start")])
-def test_a_solution_opens_on_click(site, name):
-    context = site.context("light", 1280)
-    page = site.open(context, site.base + name + ".html")
-    try:
-        solution = page.locator("div.solution").first
-        body = solution.locator("section").first
-        assert not body.is_visible(), "the solution is shown before the reader asks"
-        solution.locator("button.toggle-button").click()
-        body.wait_for(state="visible", timeout=5000)
-        assert solution.evaluate("el => el.getBoundingClientRect().height") > 60
-    finally:
-        context.close()
+class PageChecks:
+    """Every check of one page (``name``, the class's parameter), on its three visits."""
+
+    @pytest.mark.parametrize("mode", MODES)
+    def test_page_is_clean(self, site, name, mode):
+        """No console error, no uncaught exception, no failed or off-machine request; its
+        screenshot saved; in the light theme, the page light (what it loads within budget)."""
+        visit = site.visit(name, mode)
+        assert visit.console_errors == []
+        assert visit.page_errors == []
+        assert visit.blocked == [], "requests that would leave the machine"
+        assert visit.failed == []
+        expected = ("light", "auto") if mode == "light" else ("dark", "dark")
+        assert (visit.report["theme"], visit.report["mode"]) == expected
+        assert visit.screenshot.stat().st_size > 10_000
+        if mode == "light":
+            ((_, size, top),) = [w for w in page_weights(site) if w[0] == name]
+            scene = any(f.endswith("plotly-3d.min.js") for _, f in top)
+            assert size <= (MAX_SCENE_PAGE_BYTES if scene else MAX_PAGE_BYTES), (size, top)
 
 
-@pytest.mark.parametrize("name", PAGES)
-def test_links_resolve(site, name):
-    """Every link to a page of the book reaches a file, and every #fragment exists there."""
-    missing = []
-    for url in site.visit(name).report["links"]:
-        file = site.file_of(url)
-        if file is None:
-            continue
-        if not file.is_file():
-            missing.append(f"{url}: no such file")
-            continue
-        fragment = unquote(urlsplit(url).fragment)
-        if fragment and file.suffix == ".html" and fragment not in site.ids(file):
-            missing.append(f"{url}: no #{fragment} on {file.relative_to(site.html)}")
-    assert missing == []
+    @pytest.mark.parametrize("mode", MODES)
+    def test_every_formula_is_typeset(self, site, name, mode):
+        report = site.visit(name, mode).report
+        assert report["untypeset"] == []
+        assert report["containers"] >= report["sources"]
+        assert report["merrors"] == [], "MathJax reported errors"
+        assert report["raw"] == [], "TeX left untypeset in the text"
+        if name.startswith("chapters/") and directives(source_of(name), "prf:theorem"):
+            assert report["sources"] > 10
 
 
-@pytest.mark.parametrize("name", PAGES)
-def test_scripts_are_loaded_once(site, name):
-    report = site.visit(name).report
-    twice = sorted({s for s in report["srcs"] if report["srcs"].count(s) > 1})
-    assert twice == []
-    inline = [t[:80] for t in report["inline"] if report["inline"].count(t) > 1]
-    assert inline == []
-    assert sum("togglebutton" in s for s in report["srcs"]) == 1
+    @pytest.mark.parametrize("mode", MODES)
+    def test_every_image_and_animation_loads(self, site, name, mode):
+        report = site.visit(name, mode).report
+        assert report["broken"] == [], "images that did not load"
+        for animation in report["animations"]:
+            assert animation["loaded"], animation
+            assert animation["slider"], f"animation {animation['id']} has no frame slider"
+            assert animation["buttons"] == ["Previous frame", "Play", "Next frame"], animation
+            assert abs(animation["slider_width"] - animation["image_width"]) < 0.2 * animation[
+                "image_width"], "the slider is about as wide as the image"
+            assert animation["frames"] > 1
+            assert animation["frames_loaded"] == animation["frames"]
 
 
-@pytest.mark.parametrize("name", PAGES)
-def test_nothing_is_wider_than_a_phone(site, name):
-    visit = site.visit(name, "light", PHONE)
-    report = visit.report
-    assert visit.console_errors == [] and visit.page_errors == [] and visit.blocked == []
-    assert report["scroll_width"] <= report["viewport"], "the page scrolls sideways"
-    assert report["overflow"] == []
-    assert report["wide_tables"] == [], "tables whose last columns scroll out of sight"
-    assert report["search_buttons"] == 1
+    def test_every_scene_is_drawn(self, site, name):
+        report = site.visit(name).report
+        assert all(scene["drawn"] for scene in report["scenes"]), report["scenes"]
+        if re.search(r"\bscenes\.\w+\(", source_of(name)):  # a cell calls a scene function
+            assert report["scenes"], "the chapter calls a scene, and none is on the page"
 
 
-@pytest.mark.parametrize("name", PAGES)
-def test_a_wide_page_shows_one_search_field(site, name):
-    """pydata-sphinx-theme adds a header bar with a search field of its own unless
-    `navbar_persistent` is set: the sidebar already has one."""
-    assert site.visit(name).report["search_buttons"] == 1
+    def test_no_display_is_wider_than_its_box_at_1280_px(self, site, name):
+        assert site.visit(name).report["wide_displays"] == []
 
 
-def test_pages_are_light(site):
-    for name in PAGES:
-        site.visit(name)
-    heavy = [(name, size) for name, size, top in page_weights(site)
-             if size > (MAX_SCENE_PAGE_BYTES if any(f.endswith("plotly-3d.min.js") for _, f in top)
-                        else MAX_PAGE_BYTES)]
-    assert heavy == []
+    def test_theorem_proof_exercise_and_figure_boxes_are_drawn(self, site, name):
+        """Each box the source opens is on the page, drawn (not collapsed to nothing)."""
+        source = source_of(name)
+        counts = site.visit(name).report["counts"]
+        expected = {
+            "theorem": directives(source, "prf:theorem"),
+            "proof_boxes": directives(source, *(f"prf:{kind}" for kind in PROOF_KINDS)),
+            "exercise": directives(source, "exercise", "exercise-start"),
+            "solution": directives(source, "solution", "solution-start"),
+            "figure": len(re.findall(r"^\s*:?name:\s*fig-", source, flags=re.M)),
+        }
+        for kind, number in expected.items():
+            assert counts[kind] == {"all": number, "visible": number}, kind
+        assert counts["figure_with_caption"]["all"] == expected["figure"], "a figure lacks a caption"
+
+
+    def test_links_resolve(self, site, name):
+        """Every link to a page of the book reaches a file, and every #fragment exists there."""
+        missing = []
+        for url in site.visit(name).report["links"]:
+            file = site.file_of(url)
+            if file is None:
+                continue
+            if not file.is_file():
+                missing.append(f"{url}: no such file")
+                continue
+            fragment = unquote(urlsplit(url).fragment)
+            if fragment and file.suffix == ".html" and fragment not in site.ids(file):
+                missing.append(f"{url}: no #{fragment} on {file.relative_to(site.html)}")
+        assert missing == []
+
+
+    def test_scripts_are_loaded_once(self, site, name):
+        report = site.visit(name).report
+        twice = sorted({s for s in report["srcs"] if report["srcs"].count(s) > 1})
+        assert twice == []
+        inline = [t[:80] for t in report["inline"] if report["inline"].count(t) > 1]
+        assert inline == []
+        assert sum("togglebutton" in s for s in report["srcs"]) == 1
+
+
+    def test_nothing_is_wider_than_a_phone(self, site, name):
+        visit = site.visit(name, "light", PHONE)
+        report = visit.report
+        assert visit.console_errors == [] and visit.page_errors == [] and visit.blocked == []
+        assert report["scroll_width"] <= report["viewport"], "the page scrolls sideways"
+        assert report["overflow"] == []
+        assert report["wide_tables"] == [], "tables whose last columns scroll out of sight"
+        assert report["search_buttons"] == 1
+        assert visit.screenshot.stat().st_size > 10_000
+
+
+    def test_a_wide_page_shows_one_search_field(self, site, name):
+        """pydata-sphinx-theme adds a header bar with a search field of its own unless
+        `navbar_persistent` is set: the sidebar already has one."""
+        assert site.visit(name).report["search_buttons"] == 1
+
+
+class SolutionChecks:
+    """The check of a page that has solutions."""
+
+    def test_a_solution_opens_on_click(self, site, name):
+        context = site.context("light", 1280)
+        page = site.open(context, site.base + name + ".html")
+        try:
+            solution = page.locator("div.solution").first
+            body = solution.locator("section").first
+            assert not body.is_visible(), "the solution is shown before the reader asks"
+            solution.locator("button.toggle-button").click()
+            body.wait_for(state="visible", timeout=5000)
+            assert solution.evaluate("el => el.getBoundingClientRect().height") > 60
+        finally:
+            context.close()
+
+
+def page_class(name: str) -> type:
+    """The checks of page ``name`` as a class of their own (one xdist scope: one worker)."""
+    bases = (PageChecks, SolutionChecks) if directives(source_of(name), "solution",
+                                                       "solution-start") else (PageChecks,)
+    cls = type("TestPage_" + re.sub(r"\W", "_", name), bases, {"__doc__": f"The page {name}."})
+    return pytest.mark.parametrize("name", [name])(cls)
+
+
+for _name in PAGES:
+    _cls = page_class(_name)
+    globals()[_cls.__name__] = _cls
+del _name, _cls
+
+
+def title_of(site: Site, name: str) -> str:
+    """The page's title as the browser shows it (``document.title``), read from its HTML: the
+    search test does not load every chapter again on the worker that runs it."""
+    import html
+
+    found = re.search(r"<title>(.*?)</title>", (site.html / f"{name}.html").read_text(
+        encoding="utf-8"), flags=re.S)
+    return " ".join(html.unescape(found.group(1)).split())
 
 
 def test_search_finds_a_word_from_a_chapter(site):
     """Sphinx's search runs in the page, from searchindex.js: it must find each chapter."""
     chapters = [p for p in PAGES if p.startswith("chapters/")]
-    queries = [("Rodrigues", None)] + [(site.visit(p).report["title"].split(" — ")[0], p)
-                                       for p in chapters]
+    queries = [("Rodrigues", None)] + [(title_of(site, p).split(" — ")[0], p) for p in chapters]
     context = site.context("light", 1280)
     try:
         for query, chapter in queries:
@@ -550,12 +597,3 @@ def test_the_theme_switch_turns_the_page_dark(site):
         assert record.console_errors == [] and record.page_errors == []
     finally:
         context.close()
-
-
-def test_the_screenshots_are_saved(site):
-    for name in PAGES:
-        for mode in MODES:
-            assert site.visit(name, mode).screenshot.stat().st_size > 10_000
-        assert site.visit(name, "light", PHONE).screenshot.stat().st_size > 10_000
-    index = {f"{v.page} {v.mode} {v.width}": str(v.screenshot) for v in site.visits.values()}
-    (site.shots / "screenshots.json").write_text(json.dumps(index, indent=1), encoding="utf-8")

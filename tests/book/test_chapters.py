@@ -637,12 +637,13 @@ class Recorded:
 
 def recorded(executions: dict, path: Path) -> list[Recorded]:
     """Every is_identity call of the chapter's one recorded execution (fixture ``executions``:
-    the exported notebook run in a fresh kernel with the checker wrapped, ``tests/executions.py``)."""
-    run = executions[path.stem]
+    the archive's notebook run in a fresh kernel with the checker wrapped, ``tests/executions.py``)."""
+    run = executions["chapters"][path.stem]
     assert run["failure"] is None, f"{path.stem} failed to execute:\n{run['failure']}"
     return [Recorded(**record) for record in run["records"]]
 
 
+@pytest.mark.book
 @pytest.mark.notebooks
 @pytest.mark.parametrize("path", CHAPTERS, ids=IDS)
 def test_no_proof_compares_a_side_with_itself_and_every_check_runs(path, executions):

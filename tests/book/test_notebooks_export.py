@@ -318,22 +318,17 @@ def test_the_first_code_cell_says_the_install_line_when_rotors_is_missing(book, 
 @pytest.mark.book
 @pytest.mark.notebooks
 @pytest.mark.parametrize("name", NOTEBOOKS)
-def test_the_notebook_runs_from_the_unpacked_archive(unpacked, name):
+def test_the_notebook_runs_from_the_unpacked_archive(executions, name):
     """The archive's notebook executes top to bottom in a fresh kernel, from the unpacked
     folder outside the repository, with the installed package (no path tricks): the one
-    execution of the exported notebooks in ``make test``."""
-    from nbclient import NotebookClient
-
-    probe = subprocess.run([sys.executable, "-c", "import rotors; print(rotors.__file__)"],
-                           cwd=unpacked, capture_output=True, text=True, check=True)
-    assert not Path(probe.stdout.strip()).is_relative_to(unpacked)  # installed, not the cwd's
-    path = unpacked / f"{Path(name).name}.ipynb"
-    notebook = nbformat.read(path, as_version=4)
-    NotebookClient(notebook, timeout=300, kernel_name="python3",
-                   resources={"metadata": {"path": str(unpacked)}}).execute()
-    errors = [o for cell in notebook.cells for o in cell.get("outputs", [])
-              if o.output_type == "error" or (o.output_type == "stream" and o.name == "stderr")]
-    assert errors == [], f"{path.name}: {json.dumps(errors)[:2000]}"
+    execution of the exported notebooks in ``make test``, shared with the proof recorder
+    (fixture ``executions``, ``tests/executions.py``)."""
+    unpacked = Path(executions["unpacked"])
+    run = executions["chapters"][Path(name).name]
+    assert run["failure"] is None, f"{name} failed to execute:\n{run['failure']}"
+    assert not Path(run["rotors"]).is_relative_to(unpacked)  # installed, not the cwd's
+    assert run["errors"] == [], f"{name}: {json.dumps(run['errors'])[:2000]}"
+    assert len(executions["chapters"]) == len(NOTEBOOKS)
 
 
 # The converter on a synthetic page ---------------------------------------------------------------
