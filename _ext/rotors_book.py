@@ -78,12 +78,23 @@ def notebook_pages(app: Any) -> list[str]:
 
 
 def prepare_wheel(app: Any) -> None:
-    """Build (or find, when the package has not changed) the wheel the notebooks install.
+    """Start building (or finding, when the package has not changed) the wheel the notebooks
+    install, in a thread: ``pip wheel`` takes a few seconds, which it now spends while the
+    kernels execute the chapters, not before they start (``wheel_of`` waits for it).
 
     A book without the package beside it (a test's one-page book) offers no notebooks."""
+    import concurrent.futures
+
     app.rotors_wheel = None
     if app.builder.name == "html" and Path(app.srcdir, "pyproject.toml").is_file():
-        app.rotors_wheel = build_wheel(Path(app.srcdir))
+        pool = concurrent.futures.ThreadPoolExecutor(max_workers=1)
+        app.rotors_wheel = pool.submit(build_wheel, Path(app.srcdir))
+        pool.shutdown(wait=False)
+
+
+def wheel_of(app: Any) -> Path:
+    """The wheel ``prepare_wheel`` built (its error, if the build failed)."""
+    return app.rotors_wheel.result()
 
 
 def offer_notebook(app: Any, pagename: str, templatename: str, context: dict, doctree: Any) -> None:
@@ -93,7 +104,7 @@ def offer_notebook(app: Any, pagename: str, templatename: str, context: dict, do
         return
     target = Path(app.outdir, "_sources", pagename + ".ipynb")
     try:
-        text = export_notebook(app, pagename, app.rotors_wheel.name)
+        text = export_notebook(app, pagename, wheel_of(app).name)
     except MystError as error:
         logger.warning(f"the exported notebook: {error}", location=pagename)
         target.unlink(missing_ok=True)  # no stale download, in the menu or the archive
@@ -129,8 +140,8 @@ def write_notebook_bundle(app: Any, exception: Exception | None) -> None:
     for path in notebooks:
         modules += imported_modules(nbformat.read(str(path), as_version=4))
     requirements = bundle_requirements(Path(app.srcdir), sorted(set(modules)))
-    write_bundle(Path(app.outdir, BUNDLE), notebooks, app.rotors_wheel, requirements,
-                 install_line(app.rotors_wheel.name))
+    write_bundle(Path(app.outdir, BUNDLE), notebooks, wheel_of(app), requirements,
+                 install_line(wheel_of(app).name))
 
 
 def share_html_visitors(app: Any) -> None:
