@@ -38,6 +38,7 @@ components :math:`(s, i, j, k)`.
 
 from __future__ import annotations
 
+import functools
 import math
 import warnings
 from typing import Any
@@ -45,7 +46,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .. import _checks
+from .. import _blocks, _checks
 from .._checks import FloatArray
 from ._algebra import _hamilton
 
@@ -92,6 +93,17 @@ def _sequence(seq: str, sizes: tuple[int, ...] = (3,)) -> tuple[tuple[int, ...],
     ``sizes`` are the numbers of letters allowed: three for :func:`to_euler`, one to three for
     :func:`from_euler`.
     """
+    if type(seq) is str:  # the few valid strings are parsed once (a single call's largest cost)
+        return _parsed(seq, sizes)
+    return _parse(seq, sizes)
+
+
+@functools.lru_cache(maxsize=64)
+def _parsed(seq: str, sizes: tuple[int, ...]) -> tuple[tuple[int, ...], bool]:
+    return _parse(seq, sizes)  # (an invalid string raises, and is not cached)
+
+
+def _parse(seq: str, sizes: tuple[int, ...]) -> tuple[tuple[int, ...], bool]:
     ok = (
         isinstance(seq, str) and len(seq) in sizes
         and (seq.islower() or seq.isupper())
@@ -231,13 +243,20 @@ def _lock_band(lock_atol: float) -> float:
     return float(band)
 
 
-def _wrap(angle: FloatArray) -> FloatArray:
+def _length(ops: Any, a: Any, b: Any) -> Any:
+    r"""Return :math:`\sqrt{a^2 + b^2}` for the components of a quaternion of normal length; where
+    the squares underflow (a middle angle below about :math:`10^{-150}` rad), of ``a`` and ``b``
+    scaled by :math:`2^{600}` (exact), so that tiny angles keep every bit."""
+    big = 2.0**600
+    scaled = ops.sqrt((a * big) * (a * big) + (b * big) * (b * big)) * 2.0**-600
+    square = a * a + b * b
+    return ops.where(square < 2.0**-1000, scaled, ops.sqrt(square))
+
+
+def _wrap(ops: Any, angle: Any) -> Any:
     """Bring angles in [-2 pi, 2 pi] into [-pi, pi]."""
-    if np.ndim(angle) == 0:  # one angle: the same arithmetic, without the array machinery
-        return (angle - 2.0 * np.pi if angle > np.pi
-                else angle + 2.0 * np.pi if angle < -np.pi else angle)
-    return np.where(angle > np.pi, angle - 2.0 * np.pi,
-                    np.where(angle < -np.pi, angle + 2.0 * np.pi, angle))
+    return ops.where(angle > math.pi, angle - 2.0 * math.pi,
+                     ops.where(angle < -math.pi, angle + 2.0 * math.pi, angle))
 
 
 def to_euler(q: ArrayLike, seq: str, degrees: bool = False,
@@ -329,32 +348,23 @@ def to_euler(q: ArrayLike, seq: str, degrees: bool = False,
     """
     axes, intrinsic = _sequence(seq)
     band = _lock_band(lock_atol)
-    mantissa = _checks.canonical_rows(_checks.nonzero_quaternion(q)[0])  # q and -q: the same bits
-    ext = axes[::-1] if intrinsic else axes  # the extrinsic sequence of the same rotation
-    i, j = ext[0], ext[1]
-    k = 3 - i - j
-    eps = 1.0 if (j - i) % 3 == 1 else -1.0  # the sign of the permutation (i, j, k)
-    s, qi, qj, qk = (mantissa[..., n] for n in (0, 1 + i, 1 + j, 1 + k))
-    proper = ext[2] == i
-    if proper:
-        a, b, c, d = s, qi, qj, qk
-    else:  # sqrt(2) q_j(pi/2) q: the proper sequence i, j, i
-        a, b, c, d = s - qj, qi + eps * qk, qj + s, qk - eps * qi
-    outer, inner = np.hypot(a, b), np.hypot(c, d)
-    middle = 2.0 * np.arctan2(inner, outer)
-    total, half_diff = np.arctan2(b, a), np.arctan2(eps * d, c)
-    # At the lock, give the whole of the defined sum (or difference) to the first angle of the
-    # sequence: zero = +1 makes the extrinsic first angle zero, -1 the extrinsic third.
-    zero = 1.0 if intrinsic else -1.0
-    at_zero, at_pi = inner <= _SNAP * outer, outer <= _SNAP * inner
-    half_diff = np.where(at_zero, zero * total, half_diff)
-    total = np.where(at_pi, zero * half_diff, total)
-    first, third = _wrap(total - half_diff), _wrap(total + half_diff)
-    near = (middle <= band) | (middle >= np.pi - band)
-    if not proper:
-        middle = middle - 0.5 * np.pi
-        third = eps * third
-    if near.any():
+    arr = _checks.quaternion(q)
+    # The angles do not depend on |q|: rows of a normal length are used as they are, the others
+    # (zero, tiny, huge) scaled by a power of two first (exact), which names a zero q.
+    if arr.ndim == 1:  # one quaternion: the same test on Python numbers
+        if not 2.0**-200 <= sum(c * c for c in arr.tolist()) <= 2.0**200:
+            arr = _checks.nonzero_quaternion(arr)[0]
+    else:
+        # pragma: no mutate start -- einsum takes any letter
+        length2 = np.einsum("...i,...i->...", arr, arr)
+        # pragma: no mutate end
+        normal = (length2 >= 2.0**-200) & (length2 <= 2.0**200)
+        if not normal.all():
+            arr = np.where(normal[..., None], arr, _checks.nonzero_quaternion(arr)[0])
+    rows = _checks.canonical_rows(arr)  # q and -q: the same bits
+    shape = rows.shape[:-1]
+    out, _ = _blocks.apply(_angles_formula(axes, intrinsic, band), 4, [rows.reshape(-1, 4)])
+    if out[:, 3].any():
         warnings.warn(
             f"gimbal lock in to_euler(q, {seq!r}): the middle angle is within "
             f"{band:g} rad of a value where the first and third axes coincide; "
@@ -362,6 +372,42 @@ def to_euler(q: ArrayLike, seq: str, degrees: bool = False,
             "separately",
             GimbalLockWarning, stacklevel=2,  # pragma: no mutate -- mutmut's trampoline adds frames
         )
-    ordered = (third, middle, first) if intrinsic else (first, middle, third)
-    angles = np.stack(ordered, axis=-1) if np.ndim(middle) else np.array(ordered)
-    return (np.rad2deg(angles) if degrees else angles) + 0.0
+    angles = out[:, :3].reshape(shape + (3,))
+    return np.rad2deg(angles) if degrees else angles
+
+
+@functools.lru_cache(maxsize=256)
+def _angles_formula(axes: tuple[int, ...], intrinsic: bool, band: float) -> _blocks.Formula:
+    """Return the angles of sequence ``axes`` as a formula of the components (s, x, y, z) of a
+    canonical quaternion of normal length (see :mod:`rotors._blocks`): the three angles in the
+    order of the sequence, and 1.0 where the middle angle is within ``band`` of a lock."""
+    ext = axes[::-1] if intrinsic else axes  # the extrinsic sequence of the same rotation
+    i, j = ext[0], ext[1]
+    k = 3 - i - j
+    eps = 1.0 if (j - i) % 3 == 1 else -1.0  # the sign of the permutation (i, j, k)
+    proper = ext[2] == i
+    # At the lock, give the whole of the defined sum (or difference) to the first angle of the
+    # sequence: zero = +1 makes the extrinsic first angle zero, -1 the extrinsic third.
+    zero = 1.0 if intrinsic else -1.0
+
+    def formula(*components: Any) -> tuple[Any, ...]:
+        ops = _blocks.operations(components[0])
+        s, qi, qj, qk = (components[n] for n in (0, 1 + i, 1 + j, 1 + k))
+        if proper:
+            a, b, c, d = s, qi, qj, qk
+        else:  # sqrt(2) q_j(pi/2) q: the proper sequence i, j, i
+            a, b, c, d = s - qj, qi + eps * qk, qj + s, qk - eps * qi
+        outer, inner = _length(ops, a, b), _length(ops, c, d)
+        middle = 2.0 * ops.atan2(inner, outer)
+        total, half_diff = ops.atan2(b, a), ops.atan2(eps * d, c)
+        half_diff = ops.where(inner <= _SNAP * outer, zero * total, half_diff)
+        total = ops.where(outer <= _SNAP * inner, zero * half_diff, total)
+        first, third = _wrap(ops, total - half_diff), _wrap(ops, total + half_diff)
+        near = ops.where((middle <= band) | (middle >= math.pi - band), 1.0, 0.0)
+        if not proper:
+            middle = middle - 0.5 * math.pi
+            third = eps * third
+        ordered = (third, middle, first) if intrinsic else (first, middle, third)
+        return (ordered[0] + 0.0, ordered[1] + 0.0, ordered[2] + 0.0, near)
+
+    return formula
