@@ -419,3 +419,14 @@ def test_lock_atol_sets_the_band_of_the_warning_and_changes_no_angle(seq):
 def test_lock_atol_must_be_one_number_at_least_zero(bad):
     with pytest.raises(ValueError, match="^lock_atol (must|contains NaN or infinity)"):
         qt.to_euler([1.0, 0.0, 0.0, 0.0], "xyz", lock_atol=bad)
+
+
+@pytest.mark.parametrize("beta", [1e-140, 1e-160, 1e-200, 1e-300])
+def test_a_tiny_middle_angle_keeps_its_relative_precision(beta):
+    # a turn by beta about x, read as the middle angle of "zxz": the squares of its vector
+    # part underflow, so the lengths are taken of components scaled by 2**600
+    q = np.array([math.cos(beta / 2), math.sin(beta / 2), 0.0, 0.0])
+    with pytest.warns(qt.GimbalLockWarning):
+        angles = qt.to_euler(q, "zxz")
+    assert angles[1] == pytest.approx(beta, rel=4e-16)
+    assert angles[0] + angles[2] == 0.0
