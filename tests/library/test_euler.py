@@ -428,5 +428,5 @@ def test_a_tiny_middle_angle_keeps_its_relative_precision(beta):
     q = np.array([math.cos(beta / 2), math.sin(beta / 2), 0.0, 0.0])
     with pytest.warns(qt.GimbalLockWarning):
         angles = qt.to_euler(q, "zxz")
-    assert angles[1] == pytest.approx(beta, rel=4e-16)
+    assert angles[1] == pytest.approx(beta, rel=4e-16, abs=0.0)
     assert angles[0] + angles[2] == 0.0
