@@ -233,8 +233,8 @@ def nonzero_rows(arr: FloatArray, name: str, what: str) -> tuple[FloatArray, Int
     return _scaled(arr, largest)
 
 
-def one_scaled_row(x: object, width: int) -> list[float] | None:
-    """Return the :func:`row_scaled` mantissa of one finite, nonzero element as Python floats,
+def one_scaled_row(x: object, width: int) -> tuple[list[float], int] | None:
+    """Return :func:`row_scaled` of one finite, nonzero element, the mantissa as Python floats,
     when ``x`` is a float64 array of shape (width,) with normal scale; else None.
 
     The lean path of a single call: the same checks and the same bits as :func:`nonzero_rows`
@@ -254,9 +254,9 @@ def one_scaled_row(x: object, width: int) -> list[float] | None:
     if not -1000 < power < 1000:  # pragma: no mutate -- the general path scales alike
         return None
     if power == 0:  # largest in [0.5, 1), as for most unit quaternions: the row itself
-        return row
+        return row, 0
     scale = 2.0**-power
-    return [c * scale for c in row]
+    return [c * scale for c in row], power
 
 
 def nonzero_quaternion(q: ArrayLike, name: str = "q") -> tuple[FloatArray, IntArray]:

@@ -369,7 +369,7 @@ def _slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike, *, short: bool) -> FloatA
     formula = _SLERP_SHORT if short else _SLERP_ALONG
     one_a, one_b = _checks.one_scaled_row(q0, 4), _checks.one_scaled_row(q1, 4)
     if one_a and one_b and isinstance(t, float) and math.isfinite(t):  # one element: lean
-        return _blocks.one(formula, 4, [*one_a, *one_b, float(t)])[0]
+        return _blocks.one(formula, 4, [*one_a[0], *one_b[0], float(t)])[0]
     a, _ = _checks.nonzero_quaternion(q0, "q0")  # rows scaled by powers of two, normalised
     b, _ = _checks.nonzero_quaternion(q1, "q1")  # by the formula
     tt = _checks.finite(t, "t")
@@ -467,19 +467,38 @@ def angle_between(p: ArrayLike, q: ArrayLike) -> FloatArray:
     >>> float(qt.angle_between([1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, -2.0]))   # a half-turn
     3.141592653589793
     """
+    one_p, one_q = _checks.one_scaled_row(p, 4), _checks.one_scaled_row(q, 4)
+    if one_p and one_q:  # one pair: lean checks on Python floats, the same formula and bits
+        (row_p, power_p), (row_q, power_q) = one_p, one_q
+        return _blocks.one(_angle_between, 1, [*row_p, *row_q, _shift(power_q - power_p)])[0][0]
     a, ea = _checks.nonzero_quaternion(p, "p")
     b, eb = _checks.nonzero_quaternion(q, "q")  # pragma: no mutate -- "q" is the default name
-    _checks.batch_shape(a.shape[:-1], b.shape[:-1], names="p and q")
+    shift = eb - ea
+    factor = np.where(np.abs(shift) <= 1, np.ldexp(1.0, shift), 1.0)
+    shape, rows = _blocks.broadcast_rows((a, b, factor[..., None]), "p and q")
+    return _blocks.apply(_angle_between, 1, rows)[0].reshape(shape)[()]
+
+
+def _shift(power: int) -> float:
+    """The factor that gives q the scale of p where their scales are within a factor 2."""
+    return 2.0**power if abs(power) <= 1 else 1.0
+
+
+def _angle_between(sa: Any, xa: Any, ya: Any, za: Any, sb: Any, xb: Any, yb: Any, zb: Any,
+                   factor: Any) -> tuple[Any]:
+    """The angle between the rotations of scaled rows p and q, as a formula of components (see
+    :mod:`rotors._blocks`); ``factor`` is a power of two applied to q (exact)."""
+    ops = _blocks.operations(sa)
     # One scale for both rows where their scales are within a factor 2 (unit p and q whose
     # largest components straddle a power of two), so that q - p stays exact and small.
-    shift = eb - ea
-    b = np.where((np.abs(shift) <= 1)[..., None], np.ldexp(b, shift[..., None]), b)
-    sa, xa, ya, za = np.moveaxis(a, -1, 0)
-    sb, xb, yb, zb = np.moveaxis(b, -1, 0)
-    # One order of the four products in every layout, so a batch gives the bits of a loop.
+    sb, xb, yb, zb = sb * factor, xb * factor, yb * factor, zb * factor
     dot = sa * sb + xa * xb + ya * yb + za * zb
-    # q -+ p: exact for nearly equal rotations
-    d = b - np.where((dot < 0.0)[..., None], -a, a)  # pragma: no mutate -- pi either way at p.q = 0
-    _, wx, wy, wz = _hamilton(*_conjugate(sa, xa, ya, za), *np.moveaxis(d, -1, 0))  # vec(p* d)
-    w = _checks.lengths(np.stack([wx, wy, wz], axis=-1))
-    return (2.0 * np.arctan2(w, np.abs(dot)))[()]
+    sign = ops.where(dot < 0.0, -1.0, 1.0)  # q -+ p: exact for nearly equal rotations
+    _, wx, wy, wz = _hamilton(*_conjugate(sa, xa, ya, za),
+                              sb - sign * sa, xb - sign * xa, yb - sign * ya, zb - sign * za)
+    square = wx * wx + wy * wy + wz * wz  # |vec(p* (q -+ p))|^2, by components scaled by 2**600
+    big = 2.0**600  # where it underflows (exact), so that a tiny angle keeps every bit
+    tiny = ops.sqrt((wx * big) * (wx * big) + (wy * big) * (wy * big)
+                    + (wz * big) * (wz * big)) * 2.0**-600
+    w = ops.where(square < 2.0**-1000, tiny, ops.sqrt(square))
+    return (2.0 * ops.atan2(w, abs(dot)),)
