@@ -48,7 +48,8 @@ def test_the_library_loads_no_part_but_its_own(statement):
 def test_all_is_what_import_rotors_provides():
     public, star, listed = run(
         "import json, rotors\n"
-        "public = sorted(n for n in vars(rotors) if not n.startswith('_'))\n"
+        # (MutantDict: the name mutmut's trampoline adds to every module it mutates)
+        "public = sorted(n for n in vars(rotors) if not n.startswith('_') and n != 'MutantDict')\n"
         "namespace = {}\nexec('from rotors import *', namespace)\n"
         "star = sorted(n for n in namespace if n != '__builtins__')\n"
         "print(json.dumps([public, star, sorted(rotors.__all__)]))")
