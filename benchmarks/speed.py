@@ -31,7 +31,8 @@ import quaternion as npq
 from scipy.spatial.transform import Rotation, Slerp
 
 from rotors import quaternion as qt
-from rotors.quaternion._algebra import _rotated  # the rotation formula, unchecked
+from rotors import _blocks
+from rotors.quaternion._algebra import _hamilton, _rotated  # the formulas, unchecked
 
 SIZES = (1, 1_000, 1_000_000)
 
@@ -166,6 +167,11 @@ def cases(n: int, rng: np.random.Generator) -> Iterator[Case]:
                "npq, float arrays", (p, q))
     yield Case("mul", "mul", lambda: qt.mul(p, q), lambda: pq * qq, "npq, quaternion dtype",
                (p, q))
+    if not single:  # the floor of one formula in numpy: its 28 operations on cached blocks
+        rows = [np.ascontiguousarray(p), np.ascontiguousarray(q)]
+        yield Case("  its formula alone", "mul", lambda: _blocks.apply(_hamilton, 4, rows),
+                   lambda: npq.as_float_array(npq.as_quat_array(p) * npq.as_quat_array(q)),
+                   "npq; _hamilton on blocks, no checks", (p, q))
     yield Case("to_matrix", "to_matrix", lambda: qt.to_matrix(q),
                lambda: Rotation.from_quat(q, scalar_first=True).as_matrix(), "scipy", (q,))
     yield Case("from_matrix", "from_matrix", lambda: qt.from_matrix(R),
