@@ -309,7 +309,8 @@ class Site:
             record = Visit(name, mode, width, {}, shot)
             page = self.open(context, self.base + name + ".html", record)
             record.report = page.evaluate(PROBE, width <= PHONE)
-            page.screenshot(path=str(shot), full_page=True)
+            # a long page on a loaded machine takes longer than playwright's 30 s default
+            page.screenshot(path=str(shot), full_page=True, timeout=120000)
             record.blocked += context.blocked
             context.close()
             self.visits[key] = record
