@@ -172,6 +172,15 @@ def cases(n: int, rng: np.random.Generator) -> Iterator[Case]:
         yield Case("  its formula alone", "mul", lambda: _blocks.apply(_hamilton, 4, rows),
                    lambda: npq.as_float_array(npq.as_quat_array(p) * npq.as_quat_array(q)),
                    "npq; _hamilton on blocks, no checks", (p, q))
+    yield Case("conj", "conj", lambda: qt.conj(q),
+               lambda: npq.as_float_array(npq.as_quat_array(q).conjugate()), "npq", (q,))
+    yield Case("inverse", "inverse", lambda: qt.inverse(q),
+               lambda: npq.as_float_array(np.reciprocal(npq.as_quat_array(q))), "npq", (q,))
+    yield Case("normalize", "normalize", lambda: qt.normalize(q),
+               lambda: npq.as_float_array(npq.as_quat_array(q) / np.abs(npq.as_quat_array(q))),
+               "npq q / abs(q)", (q,))
+    yield Case("norm", "norm", lambda: qt.norm(q), lambda: np.abs(npq.as_quat_array(q)), "npq",
+               (q,))
     yield Case("to_matrix", "to_matrix", lambda: qt.to_matrix(q),
                lambda: Rotation.from_quat(q, scalar_first=True).as_matrix(), "scipy", (q,))
     yield Case("from_matrix", "from_matrix", lambda: qt.from_matrix(R),
@@ -248,6 +257,9 @@ def _reuse_cases(n: int, rng: np.random.Generator, q: np.ndarray, u: np.ndarray,
         yield Case("align_vectors", "align_vectors", lambda: qt.align_vectors(v, b),
                    lambda: Rotation.align_vectors(b, v)[0].as_quat(scalar_first=True),
                    "scipy align_vectors(b, a)", (v, b))
+        yield Case("nearest_rotation", "nearest_rotation", lambda: qt.nearest_rotation(R),
+                   lambda: Rotation.from_matrix(R).as_matrix(), "scipy from_matrix as_matrix",
+                   (R,))
         yield Case("from_matrix orthonorm.", "from_matrix",
                    lambda: qt.from_matrix(R, orthonormalize=True),
                    lambda: Rotation.from_matrix(R).as_quat(scalar_first=True), "scipy", (R,))

@@ -109,7 +109,7 @@ def norm(q: ArrayLike) -> FloatArray:
     >>> float(qt.norm([1.0, 1.0, 1.0, 1.0]))
     2.0
     """
-    return _checks.finite_result(_checks.row_norm(_checks.quaternion(q)), "the norm")[()]
+    return _checks.finite_result(_checks.lengths(_checks.quaternion(q)), "the norm")[()]
 
 
 def normalize(q: ArrayLike) -> FloatArray:
@@ -126,7 +126,26 @@ def normalize(q: ArrayLike) -> FloatArray:
     >>> qt.normalize([0.0, 0.0, 3.0, 4.0])
     array([0. , 0. , 0.6, 0.8])
     """
-    return _checks.unit_rows(_checks.nonzero_quaternion(q)[0])
+    arr = _checks.quaternion(q)
+    norm2 = _normal_norm2(arr)
+    if norm2 is None:  # a zero, tiny or huge row: all rows scaled by powers of two first
+        return _checks.unit_rows(_checks.nonzero_quaternion(arr)[0])
+    return arr / np.sqrt(norm2)[..., None]  # (the bits of the scaled rows: the scale is exact)
+
+
+def _normal_norm2(arr: FloatArray) -> FloatArray | None:
+    """Return :math:`|q|^2` of each row of finite ``arr``, or None unless every one lies in
+    [2**-960, 2**960], where neither the squares nor quotients by them lose a bit to the
+    float range: there a formula on ``arr`` gives the bits of the same formula on rows scaled
+    by a power of two, which every other row needs."""
+    # pragma: no mutate start -- einsum takes any letter
+    norm2 = np.einsum("...i,...i->...", arr, arr)
+    # pragma: no mutate end
+    return norm2 if ((norm2 >= 2.0**-960) & (norm2 <= 2.0**960)).all() else None
+
+
+#: The signs of the conjugate [s, -u]; adding 0.0 after them leaves no negative zero.
+_CONJUGATE = np.array([1.0, -1.0, -1.0, -1.0])
 
 
 def inverse(q: ArrayLike) -> FloatArray:
@@ -143,7 +162,11 @@ def inverse(q: ArrayLike) -> FloatArray:
     >>> qt.inverse([0.0, 0.0, 2.0, 0.0])
     array([ 0. ,  0. , -0.5,  0. ])
     """
-    mantissa, exponent = _checks.nonzero_quaternion(q)
+    arr = _checks.quaternion(q)
+    norm2 = _normal_norm2(arr)
+    if norm2 is not None:  # q* / |q|^2 directly: the bits of the scaled rows below
+        return (arr * _CONJUGATE + 0.0) / norm2[..., None]
+    mantissa, exponent = _checks.nonzero_quaternion(arr)
     # pragma: no mutate start -- einsum takes any letter
     norm2 = np.einsum("...i,...i->...", mantissa, mantissa)
     # pragma: no mutate end

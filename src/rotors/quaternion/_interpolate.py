@@ -473,6 +473,7 @@ def angle_between(p: ArrayLike, q: ArrayLike) -> FloatArray:
         return _blocks.one(_angle_between, 1, [*row_p, *row_q, _shift(power_q - power_p)])[0][0]
     a, ea = _checks.nonzero_quaternion(p, "p")
     b, eb = _checks.nonzero_quaternion(q, "q")  # pragma: no mutate -- "q" is the default name
+    _checks.batch_shape(a.shape[:-1], b.shape[:-1], names="p and q")
     shift = eb - ea
     factor = np.where(np.abs(shift) <= 1, np.ldexp(1.0, shift), 1.0)
     shape, rows = _blocks.broadcast_rows((a, b, factor[..., None]), "p and q")
