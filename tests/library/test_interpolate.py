@@ -553,3 +553,17 @@ def test_one_call_of_slerp_refuses_what_a_batch_refuses(q0, q1, t, message):
         qt.slerp(q0, q1, t)
     with pytest.raises(ValueError, match=message.replace("q0 is", r"q0\[0\] is")):
         qt.slerp(q0[None], q1[None], np.array([t]))
+
+
+def test_angle_between_of_quaternions_of_very_different_lengths_gives_no_warning():
+    # A subnormal p and a unit q once overflowed 2**(exponent difference): a RuntimeWarning
+    # (an error under the tests' filter) although the angle itself is well defined.
+    # (small integer components: exact at every scale below, subnormal ones included)
+    p, q = np.array([1.0, 2.0, 2.0, 4.0]), np.array([3.0, 0.0, 1.0, 5.0])
+    expected = qt.angle_between(p, q)
+    for scale_p, scale_q in [(2.0**-1060, 1.0), (1.0, 2.0**-1060), (2.0**1000, 2.0**-1000),
+                             (2.0**-1000, 2.0**1000)]:
+        single = qt.angle_between(p * scale_p, q * scale_q)
+        batch = qt.angle_between(np.stack([p * scale_p, p]), np.stack([q * scale_q, q]))
+        assert single == expected
+        np.testing.assert_array_equal(batch, [expected, expected])

@@ -475,7 +475,8 @@ def angle_between(p: ArrayLike, q: ArrayLike) -> FloatArray:
     b, eb = _checks.nonzero_quaternion(q, "q")  # pragma: no mutate -- "q" is the default name
     _checks.batch_shape(a.shape[:-1], b.shape[:-1], names="p and q")
     shift = eb - ea
-    factor = np.where(np.abs(shift) <= 1, np.ldexp(1.0, shift), 1.0)
+    # (the exponent clipped first: 2**shift itself overflows for a subnormal p and a unit q)
+    factor = np.where(np.abs(shift) <= 1, np.ldexp(1.0, np.clip(shift, -1, 1)), 1.0)
     shape, rows = _blocks.broadcast_rows((a, b, factor[..., None]), "p and q")
     return _blocks.apply(_angle_between, 1, rows)[0].reshape(shape)[()]
 
