@@ -131,13 +131,19 @@ def trailing(x: ArrayLike, width: int, name: str, *, check_finite: bool = True) 
     input entry into the result) pass ``check_finite=False`` and check the result instead: one
     pass over memory instead of two. They report the input's fault, if it is one, afterwards.
     """
-    if type(x) is np.ndarray and x.shape == (width,) and x.dtype == np.float64:
+    if (type(x) is np.ndarray and x.shape == (width,) and x.dtype == np.float64
+            and x.strides == (8,)):
         # The lean path of a single element: the checks below, minus the conversions.
         if not check_finite or all(map(math.isfinite, x.tolist())):
             return x
     arr = numeric(x, name)
     if arr.ndim == 0 or arr.shape[-1] != width:
         raise ValueError(f"{name} must have shape (..., {width}), got shape {arr.shape}")
+    if arr.strides[-1] != arr.itemsize:
+        # Components not adjacent in memory (Fortran order, a column slice): numpy's sums
+        # over the last axis (einsum) then add in another order, so a copy gives the bits
+        # of the same rows stored in C order.
+        arr = np.ascontiguousarray(arr)
     return require_finite(arr, name) if check_finite else arr
 
 

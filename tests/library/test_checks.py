@@ -440,3 +440,39 @@ def test_a_zero_axis_in_a_batch_is_named_by_its_index(call, where):
 def test_a_zero_complex_number_is_named_by_its_index():
     with pytest.raises(ValueError, match=r"^z\[2\] is 0, which has no orientation angle$"):
         planar.angle([1.0, 1j, 0.0, -1.0])
+
+
+def _layouts(a: np.ndarray) -> list[np.ndarray]:
+    """The same values as ``a`` in other memory layouts: Fortran order, and with the
+    components of each row apart in memory (a slice of every other column)."""
+    spread = np.zeros(a.shape[:-1] + (2 * a.shape[-1],))
+    spread[..., ::2] = a
+    return [np.asfortranarray(a), spread[..., ::2]]
+
+
+LAYOUT_CALLS = [
+    ("norm", qt.norm, 4), ("normalize", qt.normalize, 4), ("inverse", qt.inverse, 4),
+    ("to_axis_angle", qt.to_axis_angle, 4), ("to_rotvec", qt.to_rotvec, 4),
+    ("from_rotvec", qt.from_rotvec, 3), ("from_two_vectors", lambda a: qt.from_two_vectors(a, a[::-1]), 3),
+    ("decompose", lambda v: rodrigues.decompose(v, v[::-1]), 3),
+    ("rodrigues.rotate", lambda v: rodrigues.rotate(v, v[::-1], 0.7), 3),
+    ("angle_between", lambda q: qt.angle_between(q, q[::-1]), 4),
+    ("to_euler", lambda q: qt.to_euler(q, "ZYX"), 4), ("slerp", lambda q: qt.slerp(q, q[::-1], 0.3), 4),
+]
+
+
+@pytest.mark.parametrize("name, call, width", LAYOUT_CALLS, ids=[c[0] for c in LAYOUT_CALLS])
+def test_every_memory_layout_gives_the_bits_of_c_order(name, call, width):
+    # numpy's sum over the last axis (einsum) adds in another order when the components of a
+    # row are not adjacent: Fortran-order input once gave results 1-2 ulp away from the same
+    # rows in C order, and a strided single element differed likewise.
+    rng = np.random.default_rng(11)
+    for shape in [(7, width), (width,)]:
+        for _ in range(50):
+            a = rng.normal(size=shape)
+            expected = call(a)
+            for other in _layouts(a):
+                got = call(other)
+                for x, y in zip(got if isinstance(got, tuple) else (got,),
+                                expected if isinstance(expected, tuple) else (expected,)):
+                    np.testing.assert_array_equal(x, y, err_msg=f"{name}, shape {shape}")
