@@ -90,7 +90,7 @@ def _rodrigues(vec: FloatArray, k: FloatArray, theta: FloatArray) -> FloatArray:
     return vec * c + np.cross(k, vec) * s + k * (k_dot_v * one_minus_c)
 
 
-def rotate(v: ArrayLike, axis: ArrayLike, angle: ArrayLike) -> FloatArray:
+def rotate(v: ArrayLike, axis: ArrayLike, angle: ArrayLike, degrees: bool = False) -> FloatArray:
     r"""Rotate ``v`` by ``angle`` about ``axis`` with Rodrigues' formula.
 
     .. math::
@@ -108,6 +108,8 @@ def rotate(v: ArrayLike, axis: ArrayLike, angle: ArrayLike) -> FloatArray:
     v : array_like, shape (..., 3)
     axis : array_like, shape (..., 3), nonzero
     angle : array_like, shape (...), radians
+    degrees : bool, optional
+        Whether ``angle`` is in degrees (default: radians).
 
     Returns
     -------
@@ -125,10 +127,14 @@ def rotate(v: ArrayLike, axis: ArrayLike, angle: ArrayLike) -> FloatArray:
     >>> from rotors import rodrigues
     >>> np.round(rodrigues.rotate([1.0, 0.0, 0.0], [0.0, 0.0, 1.0], np.pi / 2), 12) + 0.0
     array([0., 1., 0.])
+    >>> np.round(rodrigues.rotate([1.0, 0.0, 0.0], [0.0, 0.0, 1.0], 90.0, degrees=True), 12) + 0.0
+    array([0., 1., 0.])
     """
     vec = _checks.vector(v, "v")  # pragma: no mutate -- "v" is the default name
     k = _checks.unit_axis(axis)
     theta = _checks.finite(angle, "angle")
+    if degrees:
+        theta = np.deg2rad(theta)
     _checks.batch_shape(vec.shape[:-1], k.shape[:-1], theta.shape, names="v, axis and angle")
     with np.errstate(over="ignore", invalid="ignore"):  # an overflow is redone below
         out = _rodrigues(vec, k, theta)

@@ -567,3 +567,12 @@ def test_angle_between_of_quaternions_of_very_different_lengths_gives_no_warning
         batch = qt.angle_between(np.stack([p * scale_p, p]), np.stack([q * scale_q, q]))
         assert single == expected
         np.testing.assert_array_equal(batch, [expected, expected])
+
+
+def test_angle_between_gives_degrees():
+    rng = np.random.default_rng(8)
+    p, q = rng.normal(size=(5, 4)), rng.normal(size=(5, 4))
+    np.testing.assert_array_equal(qt.angle_between(p, q, degrees=True),
+                                  np.rad2deg(qt.angle_between(p, q)))
+    assert qt.angle_between(p[0], q[0], degrees=True) == np.rad2deg(qt.angle_between(p[0], q[0]))
+    assert qt.angle_between(ONE, [0.0, 0.0, 0.0, -2.0], degrees=True) == 180.0

@@ -247,3 +247,14 @@ def test_planar_rotate_reports_a_result_beyond_float64_and_keeps_one_within():
     got = planar.rotate(1.7e308, np.pi / 2)
     expected = mpmath.mpf(1.7e308) * mpmath.expj(mpmath.mpf(np.pi / 2))
     assert abs(got.real - expected.real) <= 1.7e308 * EPS and abs(got.imag - expected.imag) <= 1.7e308 * EPS
+
+
+def test_degrees_wherever_an_angle_goes_in_or_out():
+    # Like from_axis_angle, to_euler and the rotation vectors: degrees=True on every angle.
+    theta = np.array([-135.0, -30.0, 0.0, 45.0, 90.0, 180.0])
+    z = np.array([1 + 2j, -3 + 0.5j, -1 - 0j, 2j])
+    np.testing.assert_array_equal(planar.rotor(theta, degrees=True), planar.rotor(np.deg2rad(theta)))
+    np.testing.assert_array_equal(planar.angle(z, degrees=True), np.rad2deg(planar.angle(z)))
+    assert planar.angle(-1 - 0j, degrees=True) == 180.0  # the branch (-180, 180]
+    np.testing.assert_array_equal(planar.rotate(z[:, None], theta, degrees=True),
+                                  planar.rotate(z[:, None], np.deg2rad(theta)))

@@ -277,3 +277,12 @@ def test_rodrigues_rotate_reports_a_result_beyond_float64():
     # [1.7e308, 1.7e308, 0] turned by 45 degrees about z: its x component would be 2.4e308
     with pytest.raises(ValueError, match="overflows"):
         rodrigues.rotate([1.7e308, -1.7e308, 0.0], [0.0, 0.0, 1.0], np.pi / 4)
+
+
+def test_rotate_takes_degrees():
+    rng = np.random.default_rng(5)
+    v, axis, angle = rng.normal(size=(6, 3)), rng.normal(size=(6, 3)), rng.uniform(-360, 360, 6)
+    np.testing.assert_array_equal(rodrigues.rotate(v, axis, angle, degrees=True),
+                                  rodrigues.rotate(v, axis, np.deg2rad(angle)))
+    np.testing.assert_allclose(rodrigues.rotate([1.0, 0, 0], [0, 0, 1.0], 90.0, degrees=True),
+                               [0.0, 1.0, 0.0], atol=1e-15)

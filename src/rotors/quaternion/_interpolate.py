@@ -415,7 +415,7 @@ def _slerp_formula(short: bool) -> _blocks.Formula:
 _SLERP_SHORT, _SLERP_ALONG = _slerp_formula(True), _slerp_formula(False)
 
 
-def angle_between(p: ArrayLike, q: ArrayLike) -> FloatArray:
+def angle_between(p: ArrayLike, q: ArrayLike, degrees: bool = False) -> FloatArray:
     r"""Return the angle in :math:`[0, \pi]` of the rotation that takes rotation ``p`` to rotation
     ``q``.
 
@@ -438,6 +438,8 @@ def angle_between(p: ArrayLike, q: ArrayLike) -> FloatArray:
     ----------
     p, q : array_like, shape (..., 4), nonzero
         Leading axes broadcast element-wise.
+    degrees : bool, optional
+        Whether to return the angle in degrees, in [0, 180] (default: radians).
 
     Returns
     -------
@@ -466,7 +468,15 @@ def angle_between(p: ArrayLike, q: ArrayLike) -> FloatArray:
     1.5
     >>> float(qt.angle_between([1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, -2.0]))   # a half-turn
     3.141592653589793
+    >>> float(qt.angle_between([1.0, 0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 1.0], degrees=True))
+    90.0
     """
+    angle = _angle_between_radians(p, q)
+    return np.rad2deg(angle) if degrees else angle
+
+
+def _angle_between_radians(p: ArrayLike, q: ArrayLike) -> FloatArray:
+    """:func:`angle_between` in radians."""
     one_p, one_q = _checks.one_scaled_row(p, 4), _checks.one_scaled_row(q, 4)
     if one_p and one_q:  # one pair: lean checks on Python floats, the same formula and bits
         (row_p, power_p), (row_q, power_q) = one_p, one_q
