@@ -576,3 +576,24 @@ def test_angle_between_gives_degrees():
                                   np.rad2deg(qt.angle_between(p, q)))
     assert qt.angle_between(p[0], q[0], degrees=True) == np.rad2deg(qt.angle_between(p[0], q[0]))
     assert qt.angle_between(ONE, [0.0, 0.0, 0.0, -2.0], degrees=True) == 180.0
+
+
+@pytest.mark.parametrize("t", [1.7e308, -1.7e308])
+def test_slerp_refuses_a_t_so_large_that_t_omega_overflows(t):
+    # sin(t * Omega) of an infinite t * Omega once returned NaN quaternions silently.
+    p, q = np.array([0.5, 0.1, -0.2, 0.3]), np.array([1.0, 2.0, 3.0, 4.0])
+    for q0, q1 in [(p, q), (np.stack([p, p]), q), (p.tolist(), q.tolist())]:
+        with pytest.raises(ValueError, match=r"^slerp\(q0, q1, t\) is not finite: t \* Omega"):
+            qt.slerp(q0, q1, t)
+    qt.slerp(p, q, 1e300)  # t * Omega finite: an extrapolation, not an error
+
+
+@pytest.mark.parametrize("f", [qt.lerp, qt.nlerp])
+def test_a_chord_beyond_float64_is_refused_without_a_warning(f):
+    # A huge t once gave an overflow RuntimeWarning and inf (lerp) or NaN (nlerp).
+    p, q = [0.5, 0.1, -0.2, 0.3], [1.0, 2.0, 3.0, 4.0]
+    for t in (1.7e308, -1.7e308, [0.5, 1.7e308]):
+        with pytest.raises(ValueError, match=r"^lerp\(q0, q1, t\) overflows float64$"):
+            f(p, q, t)
+    with pytest.raises(ValueError, match="overflows float64"):
+        f([1e308, 0, 0, 0], [-1e308, 0, 0, 0], 2.0)

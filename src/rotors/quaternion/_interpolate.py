@@ -212,8 +212,9 @@ def _chord(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> FloatArray:
     b = _checks.quaternion(q1, "q1")
     tt = _checks.finite(t, "t")
     shape = _checks.batch_shape(a.shape[:-1], b.shape[:-1], tt.shape, names="q0, q1 and t")
-    out = (1.0 - tt)[..., None] * a + tt[..., None] * b
-    return np.broadcast_to(out, shape + (4,)) + 0.0
+    with np.errstate(over="ignore", invalid="ignore"):  # a huge t or huge ends: reported below
+        out = (1.0 - tt)[..., None] * a + tt[..., None] * b
+    return _checks.finite_result(np.broadcast_to(out, shape + (4,)) + 0.0, "lerp(q0, q1, t)")
 
 
 def lerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> FloatArray:
@@ -241,7 +242,7 @@ def lerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> FloatArray:
     ------
     ValueError
         On NaN or inf in any argument, a trailing axis not of length 4, shapes that do not
-        broadcast, or input that is not real numbers.
+        broadcast, or input that is not real numbers; if the chord is beyond float64.
 
     Examples
     --------
@@ -332,13 +333,17 @@ def slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> FloatArray:
     ------
     ValueError
         If ``q0`` or ``q1`` is the zero quaternion; on NaN or inf in any argument, a trailing
-        axis not of length 4, shapes that do not broadcast, or input that is not real numbers.
+        axis not of length 4, shapes that do not broadcast, or input that is not real numbers;
+        if :math:`t\,\Omega` overflows float64 (:math:`|t|` near 1e308).
 
     Notes
     -----
     Accuracy: within 4 ulp (normwise) of the exact slerp of the normalised ends, for end
     points from nearly equal (:math:`\Omega = 10^{-15}`) to nearly opposite, and
-    :math:`t \in [0, 1]`; tested against mpmath at 50 digits.
+    :math:`t \in [0, 1]`; tested against mpmath at 50 digits. Outside :math:`[0, 1]` the
+    coefficients :math:`1 - t` and :math:`t` carry an absolute error of about
+    :math:`|t|\,\varepsilon`, so an extrapolation far beyond the ends (:math:`|t|` near
+    :math:`10^{16}`) is not a unit quaternion.
 
     Examples
     --------
@@ -369,15 +374,25 @@ def _slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike, *, short: bool) -> FloatA
     formula = _SLERP_SHORT if short else _SLERP_ALONG
     one_a, one_b = _checks.one_scaled_row(q0, 4), _checks.one_scaled_row(q1, 4)
     if one_a and one_b and isinstance(t, float) and math.isfinite(t):  # one element: lean
-        return _blocks.one(formula, 4, [*one_a[0], *one_b[0], float(t)])[0]
+        out, finite = _blocks.one(formula, 4, [*one_a[0], *one_b[0], float(t)])
+        return out if finite else _beyond_float64(out)
     a, _ = _checks.nonzero_quaternion(q0, "q0")  # rows scaled by powers of two, normalised
     b, _ = _checks.nonzero_quaternion(q1, "q1")  # by the formula
     tt = _checks.finite(t, "t")
     ends = _checks.batch_shape(a.shape[:-1], b.shape[:-1], names="q0 and q1")
     _checks.batch_shape(ends, tt.shape, names="q0, q1 and t")
     shape, rows = _blocks.broadcast_rows((a, b, tt[..., None]), "q0, q1 and t")
-    out, _ = _blocks.apply(formula, 4, rows)
-    return out.reshape(shape + (4,))
+    out, finite = _blocks.apply(formula, 4, rows)
+    return (out if finite else _beyond_float64(out)).reshape(shape + (4,))
+
+
+def _beyond_float64(out: FloatArray) -> FloatArray:
+    r"""Return slerp's ``out`` if every entry is finite, else raise: only a ``t`` so large that
+    :math:`t\,\Omega` overflows (:math:`|t|` near 1e308) makes the formula NaN."""
+    if not np.isfinite(out).all():
+        raise ValueError("slerp(q0, q1, t) is not finite: t * Omega (Omega the angle between "
+                         "the ends) overflows float64")
+    return out
 
 
 def _slerp_formula(short: bool) -> _blocks.Formula:
