@@ -243,3 +243,30 @@ def test_fitting_never_modifies_inputs():
 def test_align_vectors_refuses_bad_input(a, b, weights, message):
     with pytest.raises(ValueError, match=message):
         qt.align_vectors(a, b, weights)
+
+
+@pytest.mark.parametrize("scale", [1e-320, 1e-300, 1e300, 4e307])
+def test_mean_does_not_depend_on_the_scale_of_the_weights(scale):
+    # Weights near 1e308 once overflowed M to inf, and the mean came out as [0, 0, 0, 1].
+    q = qt.from_axis_angle([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]], [0.2, 0.4, 0.3])
+    weights = np.array([1.0, 2.0, 4.0])  # (powers of two: exact at every scale above)
+    expected = qt.mean(q, weights=weights)
+    np.testing.assert_allclose(qt.mean(q, weights=weights * scale), expected, rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize("scale_a, scale_b", [(1e-200, 1e-200), (1e300, 1e300), (1e-300, 1e300),
+                                              (1.0, 1e-250)])
+def test_align_vectors_does_not_depend_on_the_scale_of_the_vectors(scale_a, scale_b):
+    # Vectors near 1e300 once overflowed B ("Eigenvalues did not converge"); near 1e-200 it
+    # underflowed to zero and any rotation came back.
+    q = qt.from_axis_angle([1.0, 2.0, 2.0], 2.5)
+    a = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 1.0, 0.0]])
+    b = qt.rotate(q, a)
+    expected = qt.align_vectors(a, b)
+    got = qt.align_vectors(a * scale_a, b * scale_b)
+    assert qt.same_rotation(got, q)
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-14)
+    batch = qt.align_vectors(np.stack([a * scale_a, a]), np.stack([b * scale_b, b]))
+    np.testing.assert_allclose(batch, [expected, expected], rtol=0, atol=1e-14)
+    got_w = qt.align_vectors(a, b, weights=np.full(4, scale_a))
+    np.testing.assert_allclose(got_w, expected, rtol=0, atol=1e-14)

@@ -345,3 +345,14 @@ def test_from_matrix_never_modifies_its_input():
     qt.from_matrix(M, orthonormalize=True)
     qt.from_matrix(M, atol=2.0)
     np.testing.assert_array_equal(M, before)
+
+
+@pytest.mark.parametrize("scale", [1e-200, 1e-160, 1e160, 1e308])
+def test_gram_schmidt_does_not_depend_on_the_scale(scale):
+    # Columns near 1e308 once overflowed their norms, and gram_schmidt returned zeros; near
+    # 1e-200 the norms underflowed, and a valid matrix was refused as having a zero column.
+    M = np.array([[1.0, 0.1, 0.0], [0.0, 1.0, 0.0], [0.2, 0.0, 0.5]])
+    expected = qt.gram_schmidt(M)
+    np.testing.assert_allclose(qt.gram_schmidt(M * scale), expected, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(qt.gram_schmidt(np.stack([M * scale, M])), [expected, expected],
+                               rtol=0, atol=1e-15)

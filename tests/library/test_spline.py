@@ -358,3 +358,11 @@ def test_knot_times_never_modify_inputs():
     qt.squad(q, t, times=times), qt.piecewise_slerp(q, t, times=times)
     for x, y in zip((q, times, t), before):
         np.testing.assert_array_equal(x, y)
+
+
+def test_body_rates_beyond_float64_are_refused():
+    # A tiny dt once gave infinite rates silently (and an overflow RuntimeWarning).
+    q = qt.from_axis_angle([0.0, 0.0, 1.0], [0.0, 0.1, 0.2])
+    with pytest.raises(ValueError, match="^the body rate overflows float64$"):
+        qt.body_rates(q, 1e-320)
+    assert np.isfinite(qt.body_rates(q, 1e-300)).all()

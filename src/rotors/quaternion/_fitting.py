@@ -82,7 +82,21 @@ def _weights(weights: ArrayLike | None, shape: tuple[int, ...], name: str) -> Fl
         raise ValueError("weights must not be negative")
     if shape[-1] and not np.all(np.any(w > 0.0, axis=-1)):
         raise ValueError("weights must not all be zero")
-    return w
+    return _tamed(w, (-1,))
+
+
+def _tamed(x: FloatArray, axes: tuple[int, ...]) -> FloatArray:
+    """Return ``x``, or, where the largest absolute entry of a problem (over ``axes``) is
+    outside [2**-300, 2**300], that problem's entries scaled by a power of two (exact).
+
+    The weights and the vectors of a fit set its answer only up to a positive factor, but
+    their products overflow (weights near 1e308 gave inf, hence a wrong eigenvector) or
+    underflow to zero (vectors near 1e-200) outside that range. Problems inside it keep
+    their bits."""
+    largest = np.max(np.abs(x), axis=axes, keepdims=True) if x.size else np.ones(1)
+    if np.all(((largest >= 2.0**-300) & (largest <= 2.0**300)) | (largest == 0.0)):
+        return x
+    return np.ldexp(x, -np.frexp(largest)[1])  # (a zero problem stays zero)
 
 
 def mean(q: ArrayLike, weights: ArrayLike | None = None) -> FloatArray:
@@ -301,5 +315,6 @@ def align_vectors(a: ArrayLike, b: ArrayLike, weights: ArrayLike | None = None) 
     w = _weights(weights, shape, "pairs a, b")
     if shape[-1] == 1:
         return from_two_vectors(va[..., 0, :], vb[..., 0, :])
+    va, vb = _tamed(va, (-2, -1)), _tamed(vb, (-2, -1))  # (the lengths act as weights)
     B = np.swapaxes(vb * w[..., None], -1, -2) @ va  # sum_i w_i b_i a_i^T, one BLAS product
     return _dominant(_davenport(B))

@@ -219,6 +219,9 @@ def gram_schmidt(R: ArrayLike) -> FloatArray:
            [0., 0., 1.]])
     """
     M = _checks.matrices(R, "R")
+    # each matrix scaled by a power of two (exact, the same columns' directions), so that the
+    # column lengths neither overflow (entries near 1e308 gave zero columns) nor underflow
+    M = _checks.row_scaled(M.reshape(-1, 9))[0].reshape(M.shape)
     a, b = M[..., :, 0], M[..., :, 1]
     na = np.linalg.norm(a, axis=-1, keepdims=True)
     if not np.all(na > 0.0):

@@ -292,7 +292,7 @@ def body_rates(q: ArrayLike, dt: float) -> FloatArray:
     ------
     ValueError
         If ``q`` does not have shape (n, 4) with n >= 2, has a zero row, NaN or inf; if ``dt``
-        is not one positive finite number.
+        is not one positive finite number; if a rate is beyond float64 (a tiny ``dt``).
 
     Examples
     --------
@@ -314,4 +314,6 @@ def body_rates(q: ArrayLike, dt: float) -> FloatArray:
     step = _checks.finite(dt, "dt")
     if step.ndim != 0 or not step > 0.0:
         raise ValueError(f"dt must be positive, one number, got {_checks.describe(dt)}")
-    return to_rotvec(mul(conj(mantissa[:-1]), mantissa[1:])) / float(step)
+    with np.errstate(over="ignore"):  # a tiny dt: reported just below
+        rates = to_rotvec(mul(conj(mantissa[:-1]), mantissa[1:])) / float(step)
+    return _checks.finite_result(rates, "the body rate")
