@@ -166,3 +166,16 @@ def test_integrate_refuses_bad_input(kwargs, message):
     args = {"q0": qt.identity(), "omega": np.zeros((4, 3)), "dt": 0.1} | kwargs
     with pytest.raises(ValueError, match=message):
         qt.integrate(**args)
+
+
+@pytest.mark.parametrize("method, omega, dt", [
+    *[(m, 1e200, 1e200) for m in ("exponential", "trapezoid", "coning", "rk4")],
+    *[(m, 1e308, 1.0) for m in ("trapezoid", "coning", "rk4")],  # the sum of two rates
+    ("rk4", 1.0, 1.7e308),  # the fourth power of the turn
+])
+def test_a_step_beyond_float64_is_refused_by_name(method, omega, dt):
+    # Once an overflow RuntimeWarning, then "q contains NaN or infinity" (no argument of
+    # integrate is called q) or "the product overflows float64".
+    rates = np.tile([omega, 0.0, 0.0], (3, 1))
+    with pytest.raises(ValueError, match=r"^a step of omega \* dt overflows float64$"):
+        qt.integrate([1.0, 0.0, 0.0, 0.0], rates, dt, method=method)

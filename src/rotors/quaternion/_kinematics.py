@@ -79,20 +79,32 @@ def _body_steps(w: FloatArray, dt: float, method: str) -> FloatArray:
         # q_{k+1} = q_k (1 + h/6 (A_1 + 2 A_2 + 2 A_3 + A_4)).
         one = np.zeros(start.shape[:-1] + (4,))
         one[..., 0] = 1.0
-        w1, w2, w3 = _pure(0.5 * start), _pure(0.5 * _midpoints(w)), _pure(0.5 * end)
-        a1 = w1
-        a2 = mul(one + 0.5 * dt * a1, w2)
-        a3 = mul(one + 0.5 * dt * a2, w2)
-        a4 = mul(one + dt * a3, w3)
-        step = one + (dt / 6.0) * (a1 + 2.0 * (a2 + a3) + a4)
-        return step / np.linalg.norm(step, axis=-1, keepdims=True)
-    if method == "exponential":
-        phi = dt * start
-    else:
-        phi = (0.5 * dt) * (start + end)
-        if method == "coning":
-            phi = phi + (dt * dt / 12.0) * np.cross(start, end)
-    return exp(_pure(0.5 * phi))
+        with np.errstate(over="ignore", invalid="ignore"):  # a step beyond float64: below
+            w1, w2, w3 = _pure(0.5 * start), _pure(0.5 * _midpoints(w)), _pure(0.5 * end)
+            a1 = w1
+            a2 = _product(one + 0.5 * dt * a1, w2)
+            a3 = _product(one + 0.5 * dt * a2, w2)
+            a4 = _product(one + dt * a3, w3)
+            step = one + (dt / 6.0) * (a1 + 2.0 * (a2 + a3) + a4)
+            step = step / np.linalg.norm(step, axis=-1, keepdims=True)
+        return _checks.finite_result(step, "a step of omega * dt")
+    with np.errstate(over="ignore", invalid="ignore"):  # a turn beyond float64: reported below
+        if method == "exponential":
+            phi = dt * start
+        else:
+            phi = (0.5 * dt) * (start + end)
+            if method == "coning":
+                phi = phi + (dt * dt / 12.0) * np.cross(start, end)
+    return exp(_pure(0.5 * _checks.finite_result(phi, "a step of omega * dt")))
+
+
+def _product(p: FloatArray, q: FloatArray) -> FloatArray:
+    """Return :func:`mul` of ``p`` and ``q``, or NaN where it overflows (for the caller to
+    report as the step's fault, not as mul's)."""
+    try:
+        return mul(p, q)
+    except ValueError:
+        return np.full(np.broadcast_shapes(p.shape, q.shape), np.nan)
 
 
 def _running_products(seq: FloatArray) -> FloatArray:
@@ -164,7 +176,8 @@ def integrate(q0: ArrayLike, omega: ArrayLike, dt: float, frame: str = "body",
         If ``q0`` is the zero quaternion (naming its index), ``q0`` or ``omega`` has NaN or
         inf or a wrong trailing shape, ``omega`` has no time axis or no samples, the leading
         shapes do not broadcast, ``dt`` is not one positive finite number, or ``frame`` or
-        ``method`` is not one of the names above.
+        ``method`` is not one of the names above; if a step's turn :math:`\omega\,\Delta t`
+        is beyond float64.
 
     Examples
     --------
