@@ -90,6 +90,11 @@ def mul(p: ArrayLike, q: ArrayLike) -> FloatArray:
 def conj(q: ArrayLike) -> FloatArray:
     r"""Return the conjugate :math:`q^* = [s, -\mathbf{u}]`.
 
+    Raises
+    ------
+    ValueError
+        On NaN or inf, a trailing axis not of length 4, or input that is not real numbers.
+
     Examples
     --------
     >>> from rotors import quaternion as qt
@@ -102,6 +107,15 @@ def conj(q: ArrayLike) -> FloatArray:
 
 def norm(q: ArrayLike) -> FloatArray:
     r"""Return the norm :math:`|q| = \sqrt{s^2 + x^2 + y^2 + z^2}` (shape (...)), without overflow.
+
+    The zero quaternion has norm 0. Squares that would under- or overflow are taken of the
+    row scaled by a power of two, so every finite ``q`` whose norm is a float64 gets it.
+
+    Raises
+    ------
+    ValueError
+        On NaN or inf, a trailing axis not of length 4, input that is not real numbers, or a
+        norm beyond float64 (components near 1e308).
 
     Examples
     --------
@@ -177,6 +191,11 @@ def inverse(q: ArrayLike) -> FloatArray:
 
 def pure(v: ArrayLike) -> FloatArray:
     r"""Return the pure quaternion :math:`[0, \mathbf{v}]` of 3-vector(s) ``v``.
+
+    Raises
+    ------
+    ValueError
+        On NaN or inf, a trailing axis not of length 3, or input that is not real numbers.
 
     Examples
     --------
@@ -485,6 +504,11 @@ def canonical(q: ArrayLike) -> FloatArray:
 
     This makes :math:`s \ge 0`, and settles the tie at :math:`s = 0` (half-turns) by x, then y,
     then z. The zero quaternion is returned unchanged.
+
+    Raises
+    ------
+    ValueError
+        On NaN or inf, a trailing axis not of length 4, or input that is not real numbers.
 
     Examples
     --------
