@@ -146,3 +146,11 @@ def test_same_rotation_up_to_sign_broadcasts_and_refuses_bad_input():
     for bad in (-1e-3, np.nan, [1e-3, 1e-3]):
         with pytest.raises(ValueError, match="^atol "):
             qt.same_rotation(q, q, atol=bad)
+
+
+@pytest.mark.parametrize("rng", ["x" * 100_000, -1, 1.5, [1.5]])
+def test_a_bad_rng_is_a_short_value_error_that_names_it(rng):
+    # numpy's TypeError once escaped, repeating the whole input (100,000 characters here).
+    with pytest.raises(ValueError, match="^rng must be a numpy.random.Generator") as caught:
+        qt.random(3, rng=rng)
+    assert len(str(caught.value)) < 200

@@ -116,7 +116,8 @@ def random(shape: int | tuple[int, ...] = (),
     Raises
     ------
     ValueError
-        If ``shape`` is not an int or a tuple of non-negative ints.
+        If ``shape`` is not an int or a tuple of non-negative ints; if ``rng`` is neither a
+        generator nor a seed.
 
     Examples
     --------
@@ -129,7 +130,12 @@ def random(shape: int | tuple[int, ...] = (),
     True
     """
     dims = _shape(shape)
-    u1, u2, u3 = np.random.default_rng(rng).random((3,) + dims)
+    try:
+        generator = np.random.default_rng(rng)
+    except (TypeError, ValueError):  # numpy's messages repeat the whole input
+        raise ValueError("rng must be a numpy.random.Generator, a seed (an int >= 0) or None, "
+                         f"got {_checks.describe(rng)}") from None
+    u1, u2, u3 = generator.random((3,) + dims)
     a, b = np.sqrt(1.0 - u1), np.sqrt(u1)
     turn2, turn3 = 2.0 * np.pi * u2, 2.0 * np.pi * u3
     q = np.stack([a * np.sin(turn2), a * np.cos(turn2), b * np.sin(turn3), b * np.cos(turn3)],
