@@ -154,3 +154,14 @@ def test_a_bad_rng_is_a_short_value_error_that_names_it(rng):
     with pytest.raises(ValueError, match="^rng must be a numpy.random.Generator") as caught:
         qt.random(3, rng=rng)
     assert len(str(caught.value)) < 200
+
+
+def test_same_rotation_takes_its_tolerance_in_degrees():
+    # As scipy's Rotation.approx_equal(other, atol, degrees=True).
+    q = qt.from_axis_angle([0.0, 0.0, 1.0], [0.5, 0.6])
+    assert qt.same_rotation(q, qt.identity(), atol=34.0, degrees=True).tolist() == [True, False]
+    np.testing.assert_array_equal(
+        qt.same_rotation(q, qt.identity(), atol=34.0, degrees=True),
+        Rotation.from_quat(q, scalar_first=True).approx_equal(Rotation.identity(), 34.0, True))
+    with pytest.raises(ValueError, match=r"^atol must be one number >= 0 \(degrees\)"):
+        qt.same_rotation(q, q, atol=-1.0, degrees=True)

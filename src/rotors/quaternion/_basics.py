@@ -203,15 +203,16 @@ def to_scalar_last(q: ArrayLike) -> FloatArray:
     return np.roll(_checks.quaternion(q), -1, axis=-1)
 
 
-def same_rotation(p: ArrayLike, q: ArrayLike, atol: float = 1e-8) -> np.ndarray:
+def same_rotation(p: ArrayLike, q: ArrayLike, atol: float = 1e-8,
+                  degrees: bool = False) -> np.ndarray:
     r"""Return whether ``p`` and ``q`` are the same rotation, up to sign and length, within atol.
 
     True where the angle of the rotation taking ``p`` to ``q``,
     :math:`\theta = 2\operatorname{atan2}(|\operatorname{vec}(p^{*}q)|, |p\cdot q|)` (see
     :func:`~rotors.quaternion.angle_between`), is at most ``atol``: so :math:`q` and
     :math:`-q`, and :math:`q` and :math:`2q`, are the same rotation, which a component-wise
-    ``np.allclose`` would deny. Like scipy's ``Rotation.approx_equal(other, atol)`` (radians,
-    default 1e-8).
+    ``np.allclose`` would deny. Like scipy's ``Rotation.approx_equal(other, atol, degrees)``
+    (radians, default 1e-8).
 
     Parameters
     ----------
@@ -219,6 +220,8 @@ def same_rotation(p: ArrayLike, q: ArrayLike, atol: float = 1e-8) -> np.ndarray:
         Leading axes broadcast element-wise.
     atol : float, optional
         The largest angle, in radians, still counted as the same rotation; finite, >= 0.
+    degrees : bool, optional
+        Whether ``atol`` is in degrees (default: radians).
 
     Returns
     -------
@@ -240,8 +243,11 @@ def same_rotation(p: ArrayLike, q: ArrayLike, atol: float = 1e-8) -> np.ndarray:
     (np.True_, False)
     >>> qt.same_rotation(q, [q, 2.0 * q, qt.identity()])
     array([ True,  True, False])
+    >>> qt.same_rotation(q, qt.identity(), atol=30.0, degrees=True)   # 0.5 rad is 28.6 degrees
+    np.True_
     """
     tol = _checks.finite(atol, "atol")
     if tol.ndim != 0 or not tol >= 0.0:
-        raise ValueError(f"atol must be one number >= 0 (radians), got {_checks.describe(atol)}")
-    return np.asarray(angle_between(p, q) <= tol)[()]
+        unit = "degrees" if degrees else "radians"
+        raise ValueError(f"atol must be one number >= 0 ({unit}), got {_checks.describe(atol)}")
+    return np.asarray(angle_between(p, q, degrees) <= tol)[()]
