@@ -21,10 +21,12 @@ R_{22}`) has :math:`4q_i^2 \ge 1`, so that no rotation ever divides by a small n
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .. import _checks
+from .. import _blocks, _checks
 from .._checks import FloatArray
 from ._fitting import _davenport, _dominant
 
@@ -153,22 +155,16 @@ def from_matrix(R: ArrayLike, atol: float = 1e-6, orthonormalize: bool = False) 
     if tol.ndim != 0 or not tol >= 0.0:
         raise ValueError(f"atol must be one number >= 0, got {_checks.describe(atol)}")
     shape = arr.shape[:-2]
-    # Contiguous columns (one copy): every expression below is then a fast pass over memory.
-    # pragma: no mutate start -- any negative size means the rest
-    r00, r01, r02, r10, r11, r12, r20, r21, r22 = arr.reshape(-1, 9).T.copy()
-    # pragma: no mutate end
     if orthonormalize:
         # each matrix scaled by a power of two (exact) so that its determinant neither
         # overflows nor underflows: the nearest rotation does not depend on the scale
         mantissa, _ = _checks.row_scaled(arr.reshape(-1, 9))
         _require_positive_det(mantissa.T, shape)
         return _dominant(_davenport(mantissa.reshape(shape + (3, 3)))).reshape(shape + (4,))
-    # Orthonormal columns: the six distinct entries of R^T R - I.
-    deviation = np.abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0)
-    for entry in (r01 * r01 + r11 * r11 + r21 * r21 - 1.0, r02 * r02 + r12 * r12 + r22 * r22 - 1.0,
-                  r00 * r01 + r10 * r11 + r20 * r21, r00 * r02 + r10 * r12 + r20 * r22,
-                  r01 * r02 + r11 * r12 + r21 * r22):
-        np.maximum(deviation, np.abs(entry), out=deviation)
+    # pragma: no mutate start -- any negative size means the rest
+    out, _ = _blocks.apply(_quaternion_of_matrix, 6, [arr.reshape(-1, 9)])
+    # pragma: no mutate end
+    deviation, det = out[:, 4], out[:, 5]
     if not np.all(deviation <= tol):
         bad = ~(deviation <= tol)
         worst = float(deviation[np.argmax(bad)])
@@ -177,21 +173,40 @@ def from_matrix(R: ArrayLike, atol: float = 1e-6, orthonormalize: bool = False) 
             f"the identity by {worst:.2g} (atol {float(tol):g}); pass a larger atol, or "
             "orthonormalize=True for the nearest rotation"
         )
-    _require_positive_det((r00, r01, r02, r10, r11, r12, r20, r21, r22), shape)
+    if np.any(det <= 0.0):
+        raise ValueError(f"{_checks.element('R', (det <= 0.0).reshape(shape))} is not a "
+                         "rotation: det(R) <= 0 (a reflection or a singular matrix)")
+    return _checks.canonical_rows(out[:, :4].reshape(shape + (4,)))
+
+
+def _quaternion_of_matrix(r00: Any, r01: Any, r02: Any, r10: Any, r11: Any, r12: Any,
+                          r20: Any, r21: Any, r22: Any) -> tuple[Any, ...]:
+    r"""Shepperd's row of :math:`4qq^{\mathsf T}` normalised (:math:`\pm q`), the largest
+    entry of :math:`|R^{\mathsf T}R - I|` and :math:`\det R`, as a formula of the entries
+    (see :mod:`rotors._blocks`)."""
+    ops = _blocks.operations(r00)
+    # Orthonormal columns: the six distinct entries of R^T R - I.
+    deviation = abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0)
+    for entry in (r01 * r01 + r11 * r11 + r21 * r21 - 1.0, r02 * r02 + r12 * r12 + r22 * r22 - 1.0,
+                  r00 * r01 + r10 * r11 + r20 * r21, r00 * r02 + r10 * r12 + r20 * r22,
+                  r01 * r02 + r11 * r12 + r21 * r22):
+        deviation = ops.where(abs(entry) > deviation, abs(entry), deviation)
+    det = (r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20)
+           + r02 * (r10 * r21 - r11 * r20))
     trace = r00 + r11 + r22
     a, b, c = r21 - r12, r02 - r20, r10 - r01
     d, e, f = r01 + r10, r02 + r20, r12 + r21
     d0, d1 = 1.0 + trace, 1.0 + 2.0 * r00 - trace
     d2, d3 = 1.0 + 2.0 * r11 - trace, 1.0 + 2.0 * r22 - trace
-    best = np.argmax(np.stack([d0, d1, d2, d3]), axis=0)  # Shepperd's row
-    row = np.empty((best.size, 4))
-    # Column j of the chosen row: entry (best, j) of the symmetric 4 q q^T.
-    for j, column in enumerate(((d0, a, b, c), (a, d1, d, e), (b, d, d2, f), (c, e, f, d3))):
-        row[:, j] = np.choose(best, column)
-    # pragma: no mutate start -- einsum takes any letter
-    row /= np.sqrt(np.einsum("ij,ij->i", row, row))[:, None]
-    # pragma: no mutate end
-    return _checks.canonical_rows(row.reshape(shape + (4,)))
+    # Shepperd's row, the first of the largest diagonal entries (as np.argmax would choose)
+    first = (d0 >= d1) & (d0 >= d2) & (d0 >= d3)
+    second = (d1 >= d2) & (d1 >= d3)
+    third = d2 >= d3
+    # Column j of the chosen row: entry (row, j) of the symmetric 4 q q^T.
+    row = [ops.where(first, c0, ops.where(second, c1, ops.where(third, c2, c3)))
+           for c0, c1, c2, c3 in ((d0, a, b, c), (a, d1, d, e), (b, d, d2, f), (c, e, f, d3))]
+    length = ops.sqrt(row[0] * row[0] + row[1] * row[1] + row[2] * row[2] + row[3] * row[3])
+    return (row[0] / length, row[1] / length, row[2] / length, row[3] / length, deviation, det)
 
 
 def gram_schmidt(R: ArrayLike) -> FloatArray:
