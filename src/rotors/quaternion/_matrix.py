@@ -255,7 +255,10 @@ def nearest_rotation(R: ArrayLike) -> FloatArray:
 
     With :math:`M = U\Sigma V^{\mathsf T}` the answer is :math:`U D V^{\mathsf T}`,
     :math:`D = \operatorname{diag}(1, 1, \det UV^{\mathsf T})`; for a matrix close to a rotation
-    this is the orthogonal factor of its polar decomposition.
+    this is the orthogonal factor of its polar decomposition. The answer is unique unless the
+    two smallest singular values are equal with :math:`\det M \le 0`, or :math:`M` has rank
+    below 2 (the zero matrix is equally far from every rotation): there one of the nearest
+    rotations is returned, without a warning.
 
     Raises
     ------
