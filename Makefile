@@ -37,8 +37,9 @@ lint: $(STAMP)
 	$(BIN)/mypy
 
 # pytest-xdist, one worker per core; a module's tests stay on one worker (its module fixtures,
-# the PDF and the browser, are built once), and the session's book build and chapter execution
-# are shared by the workers (tests/conftest.py: shared_once).
+# the PDF for one, are built once), but for the browser checks, one class per page, so the
+# pages are shared out (one Chromium a worker); the session's book build and the one chapter
+# execution are shared by the workers (tests/conftest.py: shared_once).
 TEST_JOBS ?= logical
 FAST_TESTS := -m "not book and not notebooks and not browser and not wheel"
 
