@@ -244,6 +244,22 @@ class Visit:
     blocked: list[str] = field(default_factory=list)
     failed: list[str] = field(default_factory=list)
     loaded: list[str] = field(default_factory=list)
+    solution: dict = field(default_factory=dict)
+
+
+def open_solution(page) -> dict:
+    """Click the page's first solution open: whether it was hidden before, and how tall after."""
+    solution = page.locator("div.solution").first
+    body = solution.locator("section").first
+    found = {"hidden_before": not body.is_visible(), "opened": False, "height": 0.0}
+    solution.locator("button.toggle-button").click()
+    try:
+        body.wait_for(state="visible", timeout=5000)
+        found["opened"] = True
+    except Exception as error:  # playwright's TimeoutError: reported by the test
+        found["error"] = str(error)[:300]
+    found["height"] = solution.evaluate("el => el.getBoundingClientRect().height")
+    return found
 
 
 class Site:
@@ -311,6 +327,8 @@ class Site:
             record.report = page.evaluate(PROBE, width <= PHONE)
             # a long page on a loaded machine takes longer than playwright's 30 s default
             page.screenshot(path=str(shot), full_page=True, timeout=120000)
+            if mode == "light" and width > PHONE and page.locator("div.solution").count():
+                record.solution = open_solution(page)  # on this load: no page loaded again
             record.blocked += context.blocked
             context.close()
             self.visits[key] = record
@@ -525,17 +543,12 @@ class SolutionChecks:
     """The check of a page that has solutions."""
 
     def test_a_solution_opens_on_click(self, site, name):
-        context = site.context("light", 1280)
-        page = site.open(context, site.base + name + ".html")
-        try:
-            solution = page.locator("div.solution").first
-            body = solution.locator("section").first
-            assert not body.is_visible(), "the solution is shown before the reader asks"
-            solution.locator("button.toggle-button").click()
-            body.wait_for(state="visible", timeout=5000)
-            assert solution.evaluate("el => el.getBoundingClientRect().height") > 60
-        finally:
-            context.close()
+        """Clicked on the light 1280 px visit, once its checks and screenshot are taken."""
+        solution = site.visit(name).solution
+        assert solution, "the page has no solution box"
+        assert solution["hidden_before"], "the solution is shown before the reader asks"
+        assert solution["opened"], solution
+        assert solution["height"] > 60
 
 
 def page_class(name: str) -> type:
