@@ -110,10 +110,19 @@ def element(name: str, bad: NDArray[Any]) -> str:
     return f"{name}[{', '.join(str(int(i)) for i in index)}]"
 
 
-def require_finite(arr: _Array, name: str) -> _Array:
-    """Return ``arr``, raising ValueError if any entry is NaN or infinite."""
-    if not np.isfinite(arr).all():  # (the method: no Python-level wrapper, as np.all has)
-        raise ValueError(f"{name} contains NaN or infinity")
+def require_finite(arr: _Array, name: str, element_ndim: int = 0) -> _Array:
+    """Return ``arr``, raising ValueError if any entry is NaN or infinite.
+
+    The message names the first such element of a batch by its index, ``q contains NaN or
+    infinity (first at q[3])``, where an element is made of the last ``element_ndim`` axes (1
+    for rows of components, 2 for matrices, 0 for arrays of numbers).
+    """
+    finite = np.isfinite(arr)
+    if not finite.all():  # (the method: no Python-level wrapper, as np.all has)
+        axes = tuple(range(finite.ndim - element_ndim, finite.ndim))
+        where = element(name, ~finite.all(axis=axes))
+        at = "" if where == name else f" (first at {where})"
+        raise ValueError(f"{name} contains NaN or infinity{at}")
     return arr
 
 
@@ -144,7 +153,7 @@ def trailing(x: ArrayLike, width: int, name: str, *, check_finite: bool = True) 
         # over the last axis (einsum) then add in another order, so a copy gives the bits
         # of the same rows stored in C order.
         arr = np.ascontiguousarray(arr)
-    return require_finite(arr, name) if check_finite else arr
+    return require_finite(arr, name, 1) if check_finite else arr
 
 
 def quaternion(q: ArrayLike, name: str = "q", *, check_finite: bool = True) -> FloatArray:

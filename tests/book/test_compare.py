@@ -568,8 +568,8 @@ def test_matrix_measures_and_repairs_work_in_float64_whatever_the_input_type():
 @pytest.mark.parametrize(
     "R, message",
     [
-        (np.where(np.eye(3) > 0, np.nan, 0.0), r"^R contains NaN or infinity$"),
-        (np.stack([np.eye(3), np.full((3, 3), -np.inf)]), r"^R contains NaN or infinity$"),
+        (np.where(np.eye(3) > 0, np.nan, 0.0), r"^R contains NaN or infinity( \(first at .+\))?$"),
+        (np.stack([np.eye(3), np.full((3, 3), -np.inf)]), r"^R contains NaN or infinity( \(first at .+\))?$"),
         ([["1", "0", "0"]] * 3, r"^R must be real numbers, got strings of shape \(3, 3\)$"),
         (np.eye(4), r"^R must have shape \(\.\.\., 3, 3\), got shape \(4, 4\)$"),
     ],

@@ -516,7 +516,7 @@ SHAPE3 = r"must have shape \(\.\.\., 3\), got shape "
 ZERO_Q = r"^q is the zero quaternion, which is not invertible and is no rotation$"
 
 
-NOT_FINITE = " contains NaN or infinity$"
+NOT_FINITE = r" contains NaN or infinity( \(first at .+\))?$"
 
 
 @pytest.mark.parametrize(

@@ -114,7 +114,7 @@ def test_scalar_last_never_modifies_its_input():
 def test_scalar_last_refuses_bad_input(call):
     with pytest.raises(ValueError, match=r"^q must have shape \(\.\.\., 4\), got shape \(3,\)$"):
         call([1.0, 0.0, 0.0])
-    with pytest.raises(ValueError, match="^q contains NaN or infinity$"):
+    with pytest.raises(ValueError, match=r"^q contains NaN or infinity( \(first at .+\))?$"):
         call([1.0, np.nan, 0.0, 0.0])
 
 

@@ -193,9 +193,9 @@ def message(text: str) -> str:
         (lambda: _checks.numeric("abc", "alpha"), "alpha must be real numbers, got 'abc'"),
         (lambda: _checks.numeric(1j, "alpha"), "alpha must be real numbers, got 1j"),
         (lambda: _checks.numeric("abc", "alpha", dtype=np.complex128), "alpha must be numbers, got 'abc'"),
-        (lambda: _checks.finite([1.0, np.nan], "beta"), "beta contains NaN or infinity"),
+        (lambda: _checks.finite([1.0, np.nan], "beta"), "beta contains NaN or infinity (first at beta[1])"),
         (lambda: _checks.finite("x", "beta"), "beta must be real numbers, got 'x'"),
-        (lambda: _checks.finite([np.inf], "beta", dtype=np.complex128), "beta contains NaN or infinity"),
+        (lambda: _checks.finite([np.inf], "beta", dtype=np.complex128), "beta contains NaN or infinity (first at beta[0])"),
         (lambda: _checks.trailing([1.0, 2.0], 3, "gamma"), "gamma must have shape (..., 3), got shape (2,)"),
         (lambda: _checks.trailing(2.0, 3, "gamma"), "gamma must have shape (..., 3), got shape ()"),
         (lambda: _checks.trailing([1.0, 2.0, np.nan], 3, "gamma"), "gamma contains NaN or infinity"),
@@ -476,3 +476,25 @@ def test_every_memory_layout_gives_the_bits_of_c_order(name, call, width):
                 for x, y in zip(got if isinstance(got, tuple) else (got,),
                                 expected if isinstance(expected, tuple) else (expected,)):
                     np.testing.assert_array_equal(x, y, err_msg=f"{name}, shape {shape}")
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda bad: qt.mul(bad(4, (5,), 3), np.ones(4)), r"p contains NaN or infinity \(first at p\[3\]\)"),
+    (lambda bad: qt.rotate(np.array([1.0, 0, 0, 0]), bad(3, (5,), 2)),
+     r"v contains NaN or infinity \(first at v\[2\]\)"),
+    (lambda bad: qt.rotate(bad(4, (2, 3), 4), np.ones(3)), r"q contains NaN or infinity \(first at q\[1, 1\]\)"),
+    (lambda bad: qt.from_matrix(np.where(bad(9, (4,), 2).reshape(4, 3, 3) == 1.0, np.eye(3), np.nan)),
+     r"R contains NaN or infinity \(first at R\[2\]\)"),
+    (lambda bad: qt.from_mrp(0.1 * bad(3, (2, 5), 7)), r"p contains NaN or infinity \(first at p\[1, 2\]\)"),
+    (lambda bad: qt.slerp(np.array([1.0, 0, 0, 0]), np.array([0.0, 1, 0, 0]), bad(1, (6,), 4)[:, 0]),
+     r"t contains NaN or infinity \(first at t\[4\]\)"),
+    (lambda bad: qt.to_euler(bad(4, (6,), 5), "xyz"), r"q contains NaN or infinity \(first at q\[5\]\)"),
+])
+def test_a_nan_in_a_batch_is_named_by_its_index(call, message):
+    def bad(width, shape, flat):
+        """Ones of shape shape + (width,), with a NaN in element number ``flat`` (C order)."""
+        arr = np.ones(shape + (width,))
+        arr.reshape(-1, width)[flat, -1] = np.nan
+        return arr
+    with pytest.raises(ValueError, match=f"^{message}$"):
+        call(bad)

@@ -368,7 +368,7 @@ def test_short_sequences_take_angles_of_their_length_as_scipy_does():
     for seq, angles in (("xy", [0.1, 0.2, 0.3]), ("z", [0.1, 0.2])):
         with pytest.raises(ValueError, match=r"^angles must have shape \(\.\.\., \d\), got shape"):
             qt.from_euler(seq, angles)
-    with pytest.raises(ValueError, match=r"^angles contains NaN or infinity$"):
+    with pytest.raises(ValueError, match=r"^angles contains NaN or infinity( \(first at .+\))?$"):
         qt.from_euler("x", [np.nan])
     with pytest.raises(ValueError, match=r"^angles must be real numbers"):
         qt.from_euler("x", "0.1")

@@ -151,5 +151,5 @@ def test_log_names_a_refused_row_by_its_index_among_redone_rows():
     with pytest.raises(ValueError, match=r"^q\[1, 2\] is the zero quaternion"):
         qt.log(q)
     q[1, 2, 3] = np.nan
-    with pytest.raises(ValueError, match="^q contains NaN or infinity$"):
+    with pytest.raises(ValueError, match=r"^q contains NaN or infinity \(first at q\[1, 2\]\)$"):
         qt.log(q)

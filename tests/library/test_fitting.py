@@ -83,11 +83,11 @@ def test_mean_batches():
     ([1.0, 0.0, 0.0, 0.0], None, r"^q must have shape \(\.\.\., n, 4\) with n >= 1"),
     (np.zeros((0, 4)), None, r"^q must have shape \(\.\.\., n, 4\) with n >= 1"),
     ([[1.0, 0, 0, 0], [0.0, 0, 0, 0]], None, r"^q\[1\] is the zero quaternion"),
-    ([[1.0, 0, 0, np.nan]], None, r"^q contains NaN or infinity$"),
+    ([[1.0, 0, 0, np.nan]], None, r"^q contains NaN or infinity( \(first at .+\))?$"),
     ([[1.0, 0, 0, 0]] * 2, [1.0, -1.0], r"^weights must not be negative$"),
     ([[1.0, 0, 0, 0]] * 2, [0.0, 0.0], r"^weights must not all be zero$"),
     ([[1.0, 0, 0, 0]] * 2, [1.0, 1.0, 1.0], r"^weights must have the shape \(2,\)"),
-    ([[1.0, 0, 0, 0]] * 2, [1.0, np.inf], r"^weights contains NaN or infinity$"),
+    ([[1.0, 0, 0, 0]] * 2, [1.0, np.inf], r"^weights contains NaN or infinity( \(first at .+\))?$"),
 ])
 def test_mean_refuses_bad_input(q, weights, message):
     with pytest.raises(ValueError, match=message):
@@ -164,7 +164,7 @@ def test_from_two_vectors_broadcasts_and_refuses_bad_input():
         qt.from_two_vectors([1.0, 0.0], [1.0, 0.0, 0.0])
     with pytest.raises(ValueError, match=r"^the leading shapes of a and b do not broadcast"):
         qt.from_two_vectors(np.ones((2, 3)), np.ones((3, 3)))
-    with pytest.raises(ValueError, match=r"^b contains NaN or infinity$"):
+    with pytest.raises(ValueError, match=r"^b contains NaN or infinity( \(first at .+\))?$"):
         qt.from_two_vectors([1.0, 0.0, 0.0], [np.inf, 0.0, 0.0])
 
 
@@ -238,7 +238,7 @@ def test_fitting_never_modifies_inputs():
     (np.eye(3), np.eye(3), [1.0, -1.0, 1.0], r"^weights must not be negative$"),
     (np.eye(3), np.eye(3), [0.0, 0.0, 0.0], r"^weights must not all be zero$"),
     ([[0.0, 0.0, 0.0]], [[1.0, 0.0, 0.0]], None, r"^a is the zero vector"),
-    (np.eye(3), np.eye(3) * np.nan, None, r"^b contains NaN or infinity$"),
+    (np.eye(3), np.eye(3) * np.nan, None, r"^b contains NaN or infinity( \(first at .+\))?$"),
 ])
 def test_align_vectors_refuses_bad_input(a, b, weights, message):
     with pytest.raises(ValueError, match=message):

@@ -305,7 +305,7 @@ CHORD_ZERO = (r"^lerp\(q0, q1, t\)(\[1\])? is the zero quaternion \(the chord pa
     [
         (([1.0, 0.0, 0.0], ONE, 0.5), r"^q0 must have shape \(\.\.\., 4\), got shape \(3,\)$"),
         ((ONE, [[1.0, 0.0]], 0.5), r"^q1 must have shape \(\.\.\., 4\), got shape \(1, 2\)$"),
-        ((ONE, ONE, [0.0, np.nan]), r"^t contains NaN or infinity$"),
+        ((ONE, ONE, [0.0, np.nan]), r"^t contains NaN or infinity( \(first at .+\))?$"),
         ((np.ones((2, 4)), np.ones((3, 4)), 0.5),
          r"^the leading shapes of q0, q1 and t do not broadcast: \(2,\), \(3,\), \(\)$"),
     ],
@@ -357,7 +357,7 @@ def test_log_has_no_negative_zero():
         (([0.0, 0.0, 0.0, 0.0], ONE, 0.5), r"^q0 is the zero quaternion, which is not invertible and is no rotation$"),
         ((ONE, [0.0, 0.0, 0.0, 0.0], 0.5), r"^q1 is the zero quaternion, which is not invertible and is no rotation$"),
         (([1.0, 0.0, 0.0], ONE, 0.5), r"^q0 must have shape \(\.\.\., 4\), got shape \(3,\)$"),
-        ((ONE, ONE, [0.0, np.nan]), r"^t contains NaN or infinity$"),
+        ((ONE, ONE, [0.0, np.nan]), r"^t contains NaN or infinity( \(first at .+\))?$"),
         ((ONE, ONE, "x"), r"^t must be real numbers, got 'x'$"),
         ((np.ones((2, 4)), np.ones((3, 4)), 0.5),
          r"^the leading shapes of q0 and q1 do not broadcast: \(2,\), \(3,\)$"),

@@ -154,11 +154,11 @@ def test_integrate_never_modifies_its_inputs():
     ({"q0": [1.0, 0.0, 0.0]}, r"^q0 must have shape \(\.\.\., 4\)"),
     ({"omega": [0.0, 0.0, 1.0]}, r"^omega must have shape \(n, \.\.\., 3\) with n >= 1"),
     ({"omega": np.zeros((0, 3))}, r"^omega must have shape \(n, \.\.\., 3\)"),
-    ({"omega": [[0.0, np.nan, 1.0]]}, r"^omega contains NaN or infinity$"),
+    ({"omega": [[0.0, np.nan, 1.0]]}, r"^omega contains NaN or infinity( \(first at .+\))?$"),
     ({"omega": np.zeros((4, 2, 3)), "q0": qt.identity(3)}, r"^the leading shapes of q0 and omega"),
     ({"dt": 0.0}, r"^dt must be one positive number, got 0\.0$"),
     ({"dt": [0.1, 0.1]}, r"^dt must be one positive number"),
-    ({"dt": np.inf}, r"^dt contains NaN or infinity$"),
+    ({"dt": np.inf}, r"^dt contains NaN or infinity( \(first at .+\))?$"),
     ({"frame": "inertial"}, r"^frame must be 'body' or 'world', got 'inertial'$"),
     ({"method": "euler"}, r"^method must be one of 'exponential', 'trapezoid', 'coning', 'rk4'"),
 ])

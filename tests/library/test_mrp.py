@@ -127,9 +127,9 @@ def test_shapes_and_inputs_are_kept():
 
 @pytest.mark.parametrize("call, arg, message", [
     (qt.from_mrp, [1.0, 0.0], r"^p must have shape \(\.\.\., 3\), got shape \(2,\)$"),
-    (qt.from_mrp, [1.0, np.nan, 0.0], r"^p contains NaN or infinity$"),
-    (qt.from_mrp, [[1.0, 0.0, 0.0], [np.inf, 0.0, 0.0]], r"^p contains NaN or infinity$"),
-    (qt.to_mrp, [[1.0, 0, 0, 0], [np.nan, 0, 0, 0]], r"^q contains NaN or infinity$"),
+    (qt.from_mrp, [1.0, np.nan, 0.0], r"^p contains NaN or infinity( \(first at .+\))?$"),
+    (qt.from_mrp, [[1.0, 0.0, 0.0], [np.inf, 0.0, 0.0]], r"^p contains NaN or infinity( \(first at .+\))?$"),
+    (qt.to_mrp, [[1.0, 0, 0, 0], [np.nan, 0, 0, 0]], r"^q contains NaN or infinity( \(first at .+\))?$"),
     (qt.from_mrp, ["a", "b", "c"], r"^p must be real numbers"),
     (qt.to_mrp, [[1.0, 0, 0, 0], [0.0, 0, 0, 0]], r"^q\[1\] is the zero quaternion"),
     (qt.to_mrp, [1.0, 0.0, 0.0], r"^q must have shape \(\.\.\., 4\)"),

@@ -26,7 +26,7 @@ ZERO_Q = r"^q\[1\] is the zero quaternion, which is not invertible and is no rot
         (KEYS3, 2.5, r"^t must lie in \[0, 2\] \(one unit per segment between 3 keys\)$"),
         (KEYS3[:2], -0.1, r"^t must lie in \[0, 1\] \(one unit per segment between 2 keys\)$"),
         (np.tile(KEYS3, (2, 1)), [0.0, 5.5], r"^t must lie in \[0, 5\] \(one unit per segment between 6 keys\)$"),
-        (KEYS3, [0.5, np.nan], r"^t contains NaN or infinity$"),
+        (KEYS3, [0.5, np.nan], r"^t contains NaN or infinity( \(first at .+\))?$"),
         (KEYS3, "x", r"^t must be real numbers, got 'x'$"),
     ],
 )
@@ -39,11 +39,11 @@ def test_key_curve_errors_name_t_and_the_keys(f, keys, t, message):
     "q, dt, message",
     [
         ([1.0, 0.0, 0.0], 0.1, r"^q must have shape \(\.\.\., 4\), got shape \(3,\)$"),
-        ([[1.0, 0.0, 0.0, 0.0], [np.nan, 0.0, 0.0, 0.0]], 0.1, r"^q contains NaN or infinity$"),
+        ([[1.0, 0.0, 0.0, 0.0], [np.nan, 0.0, 0.0, 0.0]], 0.1, r"^q contains NaN or infinity( \(first at .+\))?$"),
         ([[1.0, 0.0, 0.0, 0.0]], 0.1, r"^q must have shape \(n, 4\) with n >= 2, got shape \(1, 4\)$"),
         ([[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0]], 0.1, ZERO_Q),
         (KEYS3, 0.0, r"^dt must be positive, one number, got 0\.0$"),
-        (KEYS3, np.inf, r"^dt contains NaN or infinity$"),
+        (KEYS3, np.inf, r"^dt contains NaN or infinity( \(first at .+\))?$"),
     ],
 )
 def test_body_rates_errors_name_the_argument(q, dt, message):
@@ -71,7 +71,7 @@ def test_body_rates_of_two_samples_is_the_one_step_rate():
         (np.ones((3, 2)), r"^keys must have shape \(\.\.\., 4\), got shape \(3, 2\)$"),
         ([[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0]],
          r"^keys\[1\] is the zero quaternion, which is not invertible and is no rotation$"),
-        ([[1.0, 0.0, 0.0, 0.0], [np.inf, 0.0, 0.0, 0.0]], r"^keys contains NaN or infinity$"),
+        ([[1.0, 0.0, 0.0, 0.0], [np.inf, 0.0, 0.0, 0.0]], r"^keys contains NaN or infinity( \(first at .+\))?$"),
         (np.ones((4, 1, 4)), r"^keys must have shape \(n, 4\) with n >= 2, got shape \(4, 1, 4\)$"),
     ],
 )
@@ -341,7 +341,7 @@ def test_squad_at_uneven_times_has_a_continuous_rate_and_passes_the_keys():
     ([0.0, 1.0], 0.5, r"^times must have shape \(3,\), one time a key, got shape \(2,\)$"),
     ([0.0, 1.0, 1.0], 0.5, r"^times must be strictly increasing$"),
     ([0.0, 2.0, 1.0], 0.5, r"^times must be strictly increasing$"),
-    ([0.0, 1.0, np.inf], 0.5, r"^times contains NaN or infinity$"),
+    ([0.0, 1.0, np.inf], 0.5, r"^times contains NaN or infinity( \(first at .+\))?$"),
     ([0.0, 1.0, 2.5], 2.6, r"^t must lie in \[times\[0\], times\[-1\]\] = \[0, 2\.5\]$"),
     ([-1.0, 1.0, 2.5], -1.5, r"^t must lie in \[times\[0\], times\[-1\]\] = \[-1, 2\.5\]$"),
 ])

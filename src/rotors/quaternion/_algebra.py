@@ -81,8 +81,8 @@ def mul(p: ArrayLike, q: ArrayLike) -> FloatArray:
     out, finite = _blocks.apply(_hamilton, 4, rows)
     # every entry of p and q enters every component
     if not (finite or np.isfinite(out).all()):  # pragma: no mutate -- finite entries pass checks
-        _checks.require_finite(left, "p")
-        _checks.require_finite(right, "q")
+        _checks.require_finite(left, "p", 1)
+        _checks.require_finite(right, "q", 1)
         _checks.finite_result(out, "the product")
     return out.reshape(shape + (4,))
 
@@ -265,14 +265,18 @@ def _evaluate(formula: _blocks.Formula, width: int, q: FloatArray, v: FloatArray
     return out
 
 
-def _named(q: FloatArray, evaluate: Callable[[], FloatArray]) -> FloatArray:
-    """Return ``evaluate()``; where it refuses a row of the flattened ``q``, name the fault by
-    its index in ``q`` as given (``q[3] is the zero quaternion``), not in the flattened rows."""
+def _named(q: FloatArray, evaluate: Callable[[], FloatArray],
+           v: FloatArray | None = None) -> FloatArray:
+    """Return ``evaluate()``; where it refuses a row of the flattened ``q`` (or ``v``), name the
+    fault by its index in ``q`` (or ``v``) as given (``q[3] is the zero quaternion``), not in
+    the flattened rows."""
     try:
         return evaluate()
     except ValueError:
         _checks.nonzero_quaternion(q)  # a NaN, an inf or a zero quaternion of q, by its index
-        raise  # the fault was elsewhere (v, or an overflow): as reported
+        if v is not None:
+            _checks.require_finite(v, "v", 1)
+        raise  # the fault was elsewhere (an overflow): as reported
 
 
 #: A formula written into preallocated arrays: ``kernel(out, scratch, *columns)`` writes the
@@ -412,7 +416,7 @@ def rotate(q: ArrayLike, v: ArrayLike) -> FloatArray:
             return product.T.reshape(shape + (3,))
         arr = np.broadcast_to(arr, shape + (4,))  # NaN, inf or overflow: let the rows tell
     shape, rows = _blocks.broadcast_rows((arr, vec), "q and v")
-    out = _named(arr, lambda: _evaluate(_rotated, 3, rows[0], rows[1]))
+    out = _named(arr, lambda: _evaluate(_rotated, 3, rows[0], rows[1]), vec)
     return out.reshape(shape + (3,))
 
 

@@ -150,7 +150,7 @@ def from_matrix(R: ArrayLike, atol: float = 1e-6, orthonormalize: bool = False) 
     arr = _checks.numeric(R, "R")
     if arr.ndim < 2 or arr.shape[-2:] != (3, 3):
         raise ValueError(f"R must have shape (..., 3, 3), got shape {arr.shape}")
-    _checks.require_finite(arr, "R")
+    _checks.require_finite(arr, "R", 2)
     tol = _checks.finite(atol, "atol")
     if tol.ndim != 0 or not tol >= 0.0:
         raise ValueError(f"atol must be one number >= 0, got {_checks.describe(atol)}")

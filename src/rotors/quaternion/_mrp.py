@@ -73,7 +73,8 @@ def from_mrp(p: ArrayLike) -> FloatArray:
     q, finite = _blocks.apply(_from_mrp, 4, rows)
     if not finite:  # |p|^2 beyond 2**960 (or NaN, inf): p replaced by its shadow first
         bad = np.isnan(q[:, 0])
-        given = _checks.require_finite(rows[0][bad], "p")
+        _checks.require_finite(arr, "p", 1)  # a NaN or an inf, by its index in p as given
+        given = rows[0][bad]
         n = _checks.row_norm(given)[:, None]
         q[bad] = _blocks.apply(_from_mrp, 4, [-(given / n) / n])[0]  # -p / |p|^2, tiny
     tie = q[:, 0] == 0.0  # |v| = 1, a half-turn: the sign of the first nonzero of v decides
