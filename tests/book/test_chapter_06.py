@@ -289,11 +289,12 @@ def test_double_cover_figure_draws_the_half_angle_path_and_its_matrix():
     assert t[middle] == pytest.approx(2.0 * np.pi)
     np.testing.assert_allclose(drawn_q[middle], -drawn_q[0], atol=1e-15)
     np.testing.assert_allclose(drawn_q[-1], drawn_q[0], atol=1e-15)
-    entries = [line for line in bottom.get_lines() if line.get_label().startswith("$R_")]
-    assert len(entries) == 9
-    drawn_R = np.stack([line.get_ydata() for line in entries], axis=-1).reshape(-1, 3, 3)
-    np.testing.assert_allclose(drawn_R, qt.to_matrix(expected), atol=1e-15)
-    np.testing.assert_allclose(drawn_R[middle], np.eye(3), atol=1e-15)
+    # the bottom panel: the distances of q from q(0) and of its matrix from I
+    (R_far,) = [line for line in bottom.get_lines() if line.get_gid() == "matrix distance"]
+    drawn_R = R_far.get_ydata()
+    np.testing.assert_allclose(drawn_R, np.linalg.norm(qt.to_matrix(expected) - np.eye(3),
+                                                       axis=(1, 2)), atol=1e-14)
+    assert drawn_R[middle] < 1e-14
     # the 2 pi mark is drawn in both panels
     for ax in (top, bottom):
         assert any(np.allclose(line.get_xdata(), 2.0 * np.pi) for line in ax.get_lines())

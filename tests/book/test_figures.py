@@ -304,9 +304,9 @@ def test_figure_lines_contrast_with_the_face_on_both_themes(name):
     assert faint == []
 
 
-@pytest.mark.parametrize("name", ["double_cover", "gimbal_lock"])
+@pytest.mark.parametrize("name", ["gimbal_lock"])
 def test_the_nine_matrix_entries_differ_in_hue_or_in_lightness_and_dash(name):
-    """Figures 6.1 and 7.2: nine curves in a panel; the row of an entry is its hue, the column
+    """Figure 7.2: nine curves in a panel; the row of an entry is its hue, the column
     its lightness and dash, each colour at least 3:1 against the face."""
     import colorsys
 
@@ -334,3 +334,41 @@ def test_the_nine_matrix_entries_differ_in_hue_or_in_lightness_and_dash(name):
     texts = [t.get_text() for t in legend.get_texts()]
     assert texts[:3] == ["$R_{11}$", "$R_{21}$", "$R_{31}$"]  # filled column by column
     assert legend._ncols == 3
+
+
+# --- figure 6.1: the double cover, as two distances -----------------------------------------------
+
+
+def test_double_cover_shows_the_matrix_home_while_q_is_at_minus_q0():
+    """The bottom panel: |q(t) - q(0)| and |R(t) - I| against t; at 2 pi the first is 2 (q is
+    -q(0)) and the second 0, at 4 pi both are 0; the two curves are labelled on the panel."""
+    from rotors import quaternion as qt
+
+    fig = plotting.double_cover((2.0, 3.0, 6.0))
+    bottom = fig.axes[1]
+    t, q_far = line(bottom, "quaternion distance").get_data()
+    t2, R_far = line(bottom, "matrix distance").get_data()
+    np.testing.assert_array_equal(t, t2)
+    k = np.array([2.0, 3.0, 6.0]) / 7.0
+    q = np.concatenate([np.cos(t / 2)[:, None], k * np.sin(t / 2)[:, None]], axis=1)
+    np.testing.assert_allclose(q_far, np.linalg.norm(q - q[0], axis=1), atol=1e-15)
+    np.testing.assert_allclose(R_far, np.linalg.norm(qt.to_matrix(q) - np.eye(3), axis=(1, 2)),
+                               atol=1e-14)
+    np.testing.assert_allclose(q_far, 2 * np.abs(np.sin(t / 4)), atol=1e-14)
+    np.testing.assert_allclose(R_far, 2 * np.sqrt(2) * np.abs(np.sin(t / 2)), atol=1e-14)
+    at = np.argmin(np.abs(t - 2 * np.pi))
+    assert abs(q_far[at] - 2.0) < 1e-12 and R_far[at] < 1e-12
+    assert q_far[-1] < 1e-12 and R_far[-1] < 1e-12
+    dots = line(bottom, "at 2π")
+    np.testing.assert_allclose(dots.get_xdata(), [2 * np.pi] * 2)
+    np.testing.assert_allclose(dots.get_ydata(), [2.0, 0.0], atol=1e-12)
+    # two curves, told apart by colour and line style, each labelled where it makes the point
+    assert line(bottom, "quaternion distance").get_linestyle() != line(
+        bottom, "matrix distance").get_linestyle()
+    texts = [t for t in bottom.texts if t.get_gid() in ("quaternion label", "matrix label")]
+    assert len(texts) == 2 and "q = -q(0)" in texts[0].get_text()
+    assert "R = I" in texts[1].get_text()
+    a, b = extents(fig, texts)
+    assert not a.overlaps(b)
+    assert bottom.get_ylim()[0] == 0.0
+    assert len(bottom.get_lines()) < 6, "no longer nine overlapping entries"

@@ -67,13 +67,16 @@ def _pi_ticks(ax, stop: float) -> None:
 
 
 def double_cover(axis: ArrayLike = (2.0, 3.0, 6.0), samples: int = 401) -> Figure:
-    r"""Plot :math:`q(t) = [\cos\tfrac{t}{2}, \mathbf{k}\sin\tfrac{t}{2}]` and its matrix over
-    :math:`0 \le t \le 4\pi`.
+    r"""Plot :math:`q(t) = [\cos\tfrac{t}{2}, \mathbf{k}\sin\tfrac{t}{2}]` and how far
+    :math:`q(t)` and its matrix are from where they started, over :math:`0 \le t \le 4\pi`.
 
     The top panel draws the four components of :math:`q(t)`, followed continuously (no
-    canonical sign is chosen); the bottom panel draws the nine entries of
-    :func:`rotors.quaternion.to_matrix` of the same :math:`q(t)`. Dashed lines mark
-    :math:`t = 2\pi`, where :math:`q = -q(0)` while the matrix is back to the identity.
+    canonical sign is chosen). The bottom panel draws two distances against the same
+    :math:`t`: the quaternion's, :math:`\lVert q(t) - q(0) \rVert`, and the matrix's,
+    :math:`\lVert R(t) - I \rVert` (Frobenius norm) with :math:`R(t)` from
+    :func:`rotors.quaternion.to_matrix`. Dashed lines mark :math:`t = 2\pi`, where the matrix is
+    back at :math:`I` (distance 0) while the quaternion is as far from :math:`q(0)` as a unit
+    quaternion can be (distance 2: :math:`q = -q(0)`); dots mark the two values there.
 
     Parameters
     ----------
@@ -86,34 +89,52 @@ def double_cover(axis: ArrayLike = (2.0, 3.0, 6.0), samples: int = 401) -> Figur
     --------
     >>> from rotors.book import plotting
     >>> fig = plotting.double_cover()
-    >>> [len(ax.get_lines()) for ax in fig.axes]   # + the line at 2 pi and the zero line
-    [6, 11]
+    >>> [line.get_gid() for line in fig.axes[1].get_lines()][:2]
+    ['quaternion distance', 'matrix distance']
     """
     t = np.linspace(0.0, 4.0 * np.pi, samples)
     q = _half_turn_path(axis, t)
-    matrices = quaternion.to_matrix(q).reshape(-1, 9)
-    fig = Figure(figsize=(6.4, 6.0), layout="constrained", facecolor=_FACE)  # phone: 6.4 in at most
+    matrices = quaternion.to_matrix(q)
+    q_far = np.linalg.norm(q - q[0], axis=-1)
+    R_far = np.linalg.norm(matrices - np.eye(3), axis=(-2, -1))
+    fig = Figure(figsize=(6.4, 5.6), layout="constrained", facecolor=_FACE)  # phone: 6.4 in at most
     top, bottom = fig.subplots(2, 1, sharex=True)
     for n, name in enumerate(_COMPONENTS):
         top.plot(t, q[:, n], color=_style.COMPONENTS[n], ls=_style.DASHES[n], lw=1.8, label=name)
-    for n in range(9):
-        bottom.plot(t, matrices[:, n], **_entry_style(n))
+    # one colour per object, hues apart from the components' above: the quaternion in the
+    # rotor's olive, solid; the matrix in indigo, dashed
+    quat, mat = {"color": _style.ROTOR, "ls": "-"}, {"color": _style.SERIES[5], "ls": "--"}
+    bottom.plot(t, q_far, lw=2.0, gid="quaternion distance", **quat)
+    bottom.plot(t, R_far, lw=2.0, gid="matrix distance", **mat)
+    at = 2.0 * np.pi
+    q_at = float(np.linalg.norm(_half_turn_path(axis, np.array([at]))[0] - q[0]))
+    R_at = float(np.linalg.norm(quaternion.to_matrix(_half_turn_path(axis, np.array([at]))[0])
+                                - np.eye(3)))
+    bottom.plot([at, at], [q_at, R_at], "o", color="0.3", ms=5, gid="at 2π", zorder=3)
+    # direct labels on the curves: no legend to look up
+    bottom.annotate(f"$\\Vert q(t) - q(0)\\Vert = {q_at:.0f}$\n$q = -q(0)$", (at, q_at),
+                    xytext=(0, 9), textcoords="offset points", color=quat["color"],
+                    fontsize=10, ha="center", va="bottom", gid="quaternion label")
+    bottom.annotate(f"$\\Vert R(t) - I\\Vert = {abs(R_at):.0f}$: $R = I$", (at, R_at),
+                    xytext=(22, 5), textcoords="offset points", color=mat["color"],
+                    fontsize=10, va="bottom", gid="matrix label",
+                    arrowprops={"arrowstyle": "-", "color": mat["color"], "lw": 0.8})
     for ax in (top, bottom):
         ax.set_facecolor(_FACE)
-        ax.axvline(2.0 * np.pi, color="0.45", ls="--", lw=1.0)
-        ax.axhline(0.0, color="0.8", lw=0.8, zorder=0)
-        ax.set_ylim(-1.15, 1.15)
+        ax.axvline(at, color="0.45", ls="--", lw=1.0)
         ax.grid(True, color="0.9")
+    top.axhline(0.0, color="0.8", lw=0.8, zorder=0)
+    top.set_ylim(-1.15, 1.15)
     top.set_title(r"the quaternion $q(t)$: back to itself only at $t = 4\pi$")
     top.set_ylabel("component")
-    # the legends below their panels, in rows: on a phone a legend beside a panel would take
+    # the legend below its panel, in a row: on a phone a legend beside a panel would take
     # a sixth of the width from the curves
     top.legend(loc="upper center", bbox_to_anchor=(0.5, -0.04), ncols=4, fontsize=9,
                frameon=False, handlelength=2.6, columnspacing=1.6)
-    bottom.set_title(r"its rotation matrix $R(q(t))$: back to $I$ at $t = 2\pi$")
-    bottom.set_ylabel("matrix entry")
+    bottom.set_title(r"distance from the start: the matrix is home at $2\pi$, $q$ is not")
+    bottom.set_ylabel("distance")
+    bottom.set_ylim(0.0, 3.15)
     bottom.set_xlabel(r"rotation angle $t$ about $\mathbf{k}$ (radians)")
-    _entry_legend(fig, bottom, fontsize=9, frameon=False)
     _pi_ticks(bottom, 4.0 * np.pi)
     return fig
 
