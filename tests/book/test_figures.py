@@ -372,3 +372,43 @@ def test_double_cover_shows_the_matrix_home_while_q_is_at_minus_q0():
     assert not a.overlaps(b)
     assert bottom.get_ylim()[0] == 0.0
     assert len(bottom.get_lines()) < 6, "no longer nine overlapping entries"
+
+
+# --- figure 9.2: the small-angle form's two errors and their leading terms ------------------------
+
+
+def test_small_angle_error_draws_four_curves_that_are_seen_apart():
+    """Measured errors as hollow markers, leading terms as lines of two dashes, labelled at
+    their ends; the lower panel divides each error by its leading term."""
+    theta = np.logspace(-4, 0, 33)
+    fig = plotting.small_angle_error(theta)
+    top, bottom = fig.axes
+    distance, angle = line(top, "quaternion distance"), line(top, "rotation angle error")
+    square, cube = line(top, r"guide $\theta^2/8$"), line(top, r"guide $\theta^3/12$")
+    np.testing.assert_allclose(square.get_ydata(), theta**2 / 8)
+    np.testing.assert_allclose(cube.get_ydata(), theta**3 / 12)
+    for measured in (distance, angle):
+        assert measured.get_linestyle() == "None" and measured.get_markerfacecolor() == "none"
+    assert square.get_linestyle() != cube.get_linestyle()
+    assert distance.get_marker() != angle.get_marker()
+    # the ratios: 1 for small angles, the angle's falls away near 1 rad
+    ratio_q = line(bottom, "quaternion distance ratio").get_ydata()
+    ratio_a = line(bottom, "rotation angle error ratio").get_ydata()
+    np.testing.assert_allclose(ratio_q, distance.get_ydata() / (theta**2 / 8))
+    np.testing.assert_allclose([ratio_q[:10], ratio_a[:10]], 1.0, atol=1e-6)
+    assert ratio_a[-1] < 0.9 < ratio_q[-1]
+    guide_labels = [t for t in top.texts if t.get_gid() == "guide label"]
+    assert [t.get_text() for t in guide_labels] == [r"$\theta^2/8$", r"$\theta^3/12$"]
+    a, b = extents(fig, guide_labels)
+    assert not a.overlaps(b)
+
+
+# --- figure 8.2: angular speed along the interpolations --------------------------------------------
+
+
+def test_interpolation_speed_axis_starts_at_zero_and_shows_every_curve():
+    fig = EVERY_FIGURE["interpolation_speed"]()
+    ax = fig.axes[0]
+    bottom, top = ax.get_ylim()
+    assert bottom == 0.0, "a truncated speed axis exaggerates the differences"
+    assert all(0.0 < ln.get_ydata().max() < top for ln in ax.get_lines())

@@ -120,6 +120,9 @@ def interpolation_speed(q0: ArrayLike, q1: ArrayLike, seq: str = "ZYX",
     ax.set_xlabel("interpolation parameter $t$", fontsize=_FONT)
     ax.set_ylabel("angular speed (° per unit $t$)", fontsize=_FONT)
     ax.set_xlim(0.0, 1.0)
+    # the speed axis starts at 0: a truncated axis would make the differences look larger
+    # than they are
+    ax.set_ylim(0.0, 1.15 * max(line.get_ydata().max() for line in ax.get_lines()))
     ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=_FONT - 1, frameon=False)
     return fig
 
@@ -208,13 +211,16 @@ def squad_rates(keys: ArrayLike, samples_per_segment: int = 200) -> Figure:
 
 def small_angle_error(angles: ArrayLike, axis: ArrayLike = (2.0, -3.0, 6.0)) -> Figure:
     r"""Plot how far the small-angle form :math:`[1, \delta\boldsymbol{\theta}/2]` is from the exact
-    rotor, on log scales.
+    rotor, on log scales, and each error divided by its leading term.
 
     For each angle :math:`\theta` and :math:`\delta\boldsymbol{\theta} = \theta\mathbf{u}`
     (``axis`` normalised): the distance :math:`|e^{[0, \delta\boldsymbol{\theta}/2]} -
-    [1, \delta\boldsymbol{\theta}/2]|` of the quaternions, and the angle
+    [1, \delta\boldsymbol{\theta}/2]|` of the quaternions (circles), and the angle
     :func:`~rotors.quaternion.angle_between` the exact rotor and the (normalised) small-angle
-    form, both in radians. Wide pale guides :math:`\theta^2/8` and :math:`\theta^3/12`.
+    form (squares), both in radians. The measured errors are drawn as markers over the leading
+    terms :math:`\theta^2/8` (dashed) and :math:`\theta^3/12` (dotted), each labelled at its
+    end, so that the four are seen apart where they agree; the lower panel draws the ratio of
+    each error to its leading term, 1 where the leading term is all there is.
 
     Examples
     --------
@@ -231,18 +237,36 @@ def small_angle_error(angles: ArrayLike, axis: ArrayLike = (2.0, -3.0, 6.0)) -> 
     approx = np.concatenate([np.ones_like(theta)[:, None], half], axis=-1)
     distance = np.linalg.norm(exact - approx, axis=-1)
     angle = quaternion.angle_between(exact, approx)
-    fig = Figure(figsize=(6.0, 3.8), layout="constrained", facecolor=_FACE)
-    ax = _axes(fig)
-    ax.loglog(theta, distance, "o-", ms=3.5, color=_style.SERIES[0], lw=1.6,
-              label="quaternion distance")
-    ax.loglog(theta, angle, "s-", ms=3.5, color=_style.SERIES[1], lw=1.6,
-              label="rotation angle error")
-    ax.loglog(theta, theta**2 / 8.0, "-", color="0.8", lw=6.0, zorder=0,
-              label=r"guides $\theta^2/8$, $\theta^3/12$")
-    ax.loglog(theta, theta**3 / 12.0, "-", color="0.8", lw=6.0, zorder=0)
-    ax.set_xlabel(r"rotation angle $\theta = |\delta\boldsymbol{\theta}|$ (rad)", fontsize=_FONT)
-    ax.set_ylabel("error (rad)", fontsize=_FONT)
-    ax.legend(loc="upper left", fontsize=_FONT - 1)
+    fig = Figure(figsize=(6.0, 5.0), layout="constrained", facecolor=_FACE)
+    top, bottom = fig.subplots(2, 1, sharex=True, height_ratios=(2.2, 1.0))
+    for ax in (top, bottom):
+        ax.set_facecolor(_FACE)
+        ax.tick_params(labelsize=_FONT - 1)
+        ax.grid(True, color="0.9")
+    measured = (("quaternion distance", distance, "o", _style.SERIES[0], theta**2 / 8.0,
+                 r"$\theta^2/8$", "--"),
+                ("rotation angle error", angle, "s", _style.SERIES[1], theta**3 / 12.0,
+                 r"$\theta^3/12$", ":"))
+    for label, error, marker, colour, *_ in measured:
+        # hollow markers: the leading term's line shows through where the two agree
+        top.loglog(theta, error, marker, ms=5.0, mfc="none", mew=1.2, color=colour, label=label,
+                   gid=label)
+    for label, error, marker, colour, guide, guide_label, dash in measured:
+        top.loglog(theta, guide, dash, color=_style.TEXT, lw=1.4, zorder=1.5,
+                   label=f"leading term {guide_label}", gid=f"guide {guide_label}")
+        top.annotate(guide_label, (theta[0], guide[0]), xytext=(-6, 0), ha="right",
+                     textcoords="offset points", va="center", fontsize=_FONT,
+                     color=_style.TEXT, gid="guide label")
+        bottom.semilogx(theta, error / guide, marker + dash, ms=3.0, lw=1.2, color=colour,
+                        gid=f"{label} ratio")
+    bottom.axhline(1.0, color=_GUIDE, lw=0.8, zorder=0)
+    top.set_ylabel("error (rad)", fontsize=_FONT)
+    top.legend(loc="lower right", fontsize=_FONT - 1, handles=top.get_lines()[:2])
+    top.set_xlim(theta.min() / 12.0, theta.max() * 2.0)  # room for the labels at the left
+    bottom.set_ylabel("error / leading\nterm", fontsize=_FONT)
+    bottom.set_ylim(0.8, 1.05)
+    bottom.set_xlabel(r"rotation angle $\theta = |\delta\boldsymbol{\theta}|$ (rad)",
+                      fontsize=_FONT)
     return fig
 
 
