@@ -225,7 +225,10 @@ def test_left_right_figure_draws_plus_and_minus_theta(angle):
                                atol=1e-14)
     np.testing.assert_allclose(tips["right"], r * np.array([np.cos(angle), -np.sin(angle)]),
                                atol=1e-14)
-    assert ax.get_title() == "real parts of the products: 0 and 0"
+    # the title states the idea; the numbers are a read-out in a corner, not the title
+    assert not any(c.isdigit() for c in ax.get_title())
+    (readout,) = [t for t in ax.texts if t.get_gid() == "read-out"]
+    assert readout.get_text() == "real parts of the products: 0 and 0"
 
 
 def test_left_right_figure_refuses_a_vector_along_the_axis():

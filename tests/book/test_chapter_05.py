@@ -327,7 +327,10 @@ def test_two_reflections_figure_draws_the_mirrors_and_the_rotation(phi, first):
     np.testing.assert_allclose(along / np.linalg.norm(along),
                                [np.cos(first + phi), np.sin(first + phi)], atol=1e-14)
     s, x, y, z = np.round([-np.cos(phi), 0.0, 0.0, -np.sin(phi)], 3) + 0.0
-    assert ax.get_title().startswith(rf"$\mathbf{{b}}\mathbf{{a}}$ = [{s:g}, ({x:g}, {y:g}, {z:g})]")
+    assert not any(c.isdigit() for c in ax.get_title())  # the idea; the numbers in a corner
+    (readout,) = [t for t in ax.texts if t.get_gid() == "read-out"]
+    assert readout.get_text().startswith(
+        rf"$\mathbf{{b}}\mathbf{{a}}$ = [{s:g}, ({x:g}, {y:g}, {z:g})]")
 
 
 @pytest.mark.parametrize("phi, v, axis", [(np.radians(40.0), (0.6, 0.0, 0.8), (0.0, 0.0, 1.0)),

@@ -412,3 +412,16 @@ def test_interpolation_speed_axis_starts_at_zero_and_shows_every_curve():
     bottom, top = ax.get_ylim()
     assert bottom == 0.0, "a truncated speed axis exaggerates the differences"
     assert all(0.0 < ln.get_ydata().max() < top for ln in ax.get_lines())
+
+
+@pytest.mark.parametrize("name", sorted(EVERY_FIGURE))
+def test_titles_state_an_idea_not_a_read_out(name):
+    """A title says what the picture shows; measured numbers (decimals, exponents) belong to
+    the caption, printed by the cell, or to a note on the picture."""
+    import re
+
+    fig = EVERY_FIGURE[name]()
+    titles = [ax.get_title(loc) for ax in fig.axes for loc in ("left", "center", "right")]
+    titles += [fig._suptitle.get_text()] if fig._suptitle is not None else []
+    read_outs = [t for t in titles if re.search(r"\d\.\d|\d[eE][-+]?\d|err", t)]
+    assert read_outs == []

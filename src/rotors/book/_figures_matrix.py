@@ -256,7 +256,10 @@ def gimbal_lock(seq: str = "ZYX", first: float = 0.5, third: float = 0.2,
         at_marks = np.stack([first + marks, np.full_like(marks, beta), third + marks], axis=-1)
         marked = quaternion.to_matrix(quaternion.from_euler(seq, at_marks)).reshape(-1, 9)
         ax.plot(np.repeat(np.degrees(marks), 9), marked.ravel(), "o", color="0.3", ms=3.5)
-        ax.set_title(rf"middle angle $\beta = {np.degrees(beta):.4g}°$")
+        # the idea of the panel, read off what it draws: one rotation, or a turning body
+        still = np.ptp(entries, axis=0).max() < 1e-9
+        ax.set_title(rf"$\beta = {np.degrees(beta):.4g}°$: "
+                     + ("one rotation for every $\\lambda$" if still else "the body turns"))
         ax.set_xlabel(r"$\lambda$ (degrees): angles "
                       r"$(\alpha_0 + \lambda,\ \beta,\ \gamma_0 + \lambda)$", fontsize=9)
         ax.set_xticks(np.degrees([-trade, -0.5 * trade, 0.0, 0.5 * trade, trade]))

@@ -213,7 +213,11 @@ def left_right_turn(v: ArrayLike = (1.0, 0.0, 0.5), axis: ArrayLike = (0.0, 0.0,
     ax.text(0.52 * radius * np.cos(theta / 2), -0.52 * radius * np.sin(theta / 2),
             r"$-\theta$", color=_style.RIGHT["color"], ha="left", va="top", fontsize=11)
     real = np.round([left[0], right[0]], 12) + 0.0  # rounding residue and -0.0 hidden
-    ax.set_title(f"real parts of the products: {real[0]:g} and {real[1]:g}", fontsize=10)
+    # the title states the idea; the numbers it rests on are a read-out in a corner
+    ax.set_title(r"From the left $+\theta$, from the right $-\theta$", fontsize=10)
+    ax.text(0.98, 0.02, f"real parts of the products: {real[0]:g} and {real[1]:g}",
+            transform=ax.transAxes, ha="right", va="bottom", fontsize=9, color=_style.TEXT,
+            gid="read-out")
     ax.legend(loc="lower left", fontsize=8, framealpha=0.9)
     return fig
 
@@ -304,7 +308,9 @@ def two_reflections(angle: float = np.radians(35.0),
     ax.text(0.78 * radius * np.cos(alpha + phi / 2), 0.78 * radius * np.sin(alpha + phi / 2),
             r"$\varphi$", color="0.35", fontsize=11, ha="center", va="center")
     s, x, y, z = np.round(ba, 3) + 0.0
-    ax.set_title(rf"$\mathbf{{b}}\mathbf{{a}}$ = [{s:g}, ({x:g}, {y:g}, {z:g})],"
-                 rf" $\varphi$ = {np.degrees(phi):g}°", fontsize=10)
+    ax.set_title("Two mirrors: a turn by twice the angle between them", fontsize=10)
+    ax.text(0.98, 0.02, rf"$\mathbf{{b}}\mathbf{{a}}$ = [{s:g}, ({x:g}, {y:g}, {z:g})]"
+            "\n" rf"$\varphi$ = {np.degrees(phi):g}°", transform=ax.transAxes, ha="right",
+            va="bottom", fontsize=9, color=_style.TEXT, gid="read-out")
     ax.legend(loc="lower left", fontsize=8, framealpha=0.9)
     return fig

@@ -147,7 +147,7 @@ def space_split(v: ArrayLike = (1.0, 0.3, 1.5), axis: ArrayLike = (0.0, 0.0, 1.0
     ax.set_zlabel("z")
     ax.view_init(elev=32.0, azim=-62.0)
     ax.legend(loc="upper left", fontsize=9, framealpha=0.9)
-    ax.set_title(f"Turning v by θ = {np.degrees(angle):.4g}° about k")
+    ax.set_title("The part along the axis stays, the part across it turns")
     return fig
 
 
