@@ -177,7 +177,9 @@ def draw_cover(app: Any) -> None:
     target = Path(app.srcdir) / COVER
     target.parent.mkdir(parents=True, exist_ok=True)
     figure = plotting.cover_picture()
-    figure.savefig(target, format="svg", metadata={"Date": None}, bbox_inches="tight")
+    # no bbox_inches="tight": the picture is cropped to what it draws already, and matplotlib's
+    # tight box of a 3D panel is its square, which would cut the picture's sides off
+    figure.savefig(target, format="svg", metadata={"Date": None})
 
 
 def setup(app: Any) -> dict[str, Any]:

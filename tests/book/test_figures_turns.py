@@ -92,3 +92,56 @@ def test_cover_picture_turns_in_equal_steps_about_the_axis():
     assert_allclose(points @ k, points[0] @ k, atol=1e-12)  # a circle about the axis
     final = Rotation.from_rotvec(2.2 * k).as_matrix()
     assert_allclose(tip(lines(fig, "step 4 x")[0]) - points[-1], 0.7 * 1.05 * final[:, 0], atol=1e-12)
+
+
+def test_cover_picture_fills_its_box():
+    """The landing page's picture: what it draws spans the figure (within a 3% margin on the
+    tighter side and no more than 10% on the other), and nothing leaves it."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from mpl_toolkits.mplot3d import proj3d
+
+    fig = plotting.cover_picture()
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    ax = fig.axes[0]
+    points = np.concatenate([np.array(line.get_data_3d()).T for line in ax.get_lines()]
+                            + [np.asarray(c._faces).reshape(-1, 3) for c in ax.collections])
+    x, y, _ = proj3d.proj_transform(*points.T, ax.get_proj())
+    pixels = ax.transData.transform(np.column_stack([x, y]))
+    size = np.array(canvas.get_width_height(), dtype=float)
+    lo, hi = pixels.min(axis=0) / size, pixels.max(axis=0) / size
+    assert (lo > -0.005).all() and (hi < 1.005).all(), (lo, hi)
+    assert ((hi - lo) > 0.85).all(), f"the drawing spans only {hi - lo} of the figure"
+    for artist in (*ax.get_lines(), *ax.collections, *ax.texts):
+        assert not artist.get_clip_on()  # the Axes3D square would crop the sides
+
+
+def test_nose_paths_key_names_do_not_overlap():
+    """Each key is named q0, q1, ... near its dot, and no two names overlap as drawn (the
+    renderer's boxes of the texts), nor does a name cover another key's dot."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    keys = quaternion.from_euler("ZYX", [[0, 0, 0], [1.2, 0.8, 0], [2.4, -0.6, 0.5],
+                                         [3.2, 0.5, 0]])
+    fig = plotting.nose_paths(keys)
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    names = [t for t in fig.texts if t.get_gid() == "key name"]
+    assert [t.get_text() for t in names] == ["$q_0$", "$q_1$", "$q_2$", "$q_3$"]
+    boxes = [t.get_window_extent(renderer) for t in names]
+    for i in range(len(boxes)):
+        for j in range(i):
+            assert not boxes[i].overlaps(boxes[j]), (names[i].get_text(), names[j].get_text())
+    (dots,) = lines(fig, "keys")
+    ax = fig.axes[0]
+    from mpl_toolkits.mplot3d import proj3d
+
+    x, y, _ = proj3d.proj_transform(*np.array(dots.get_data_3d()), ax.get_proj())
+    centres = ax.transData.transform(np.column_stack([x, y]))
+    for n, box in enumerate(boxes):
+        for m, (cx, cy) in enumerate(centres):
+            if m != n:
+                assert not box.contains(cx, cy), f"q{n}'s name covers the key q{m}"
+        near = np.hypot(*(np.array([box.x0 + box.x1, box.y0 + box.y1]) / 2 - centres[n]))
+        assert near < 40, f"q{n}'s name is {near:.0f} px from its key"

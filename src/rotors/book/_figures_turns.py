@@ -362,10 +362,32 @@ def nose_paths(keys: ArrayLike, samples_per_segment: int = 30) -> Figure:
         label="squad",
     )
     ax.plot(*nose(q).T, "o", color=_style.TEXT, ms=6, gid="keys", label="keys")
-    for n, p in enumerate(nose(q)):
-        ax.text(*(1.14 * p), f"$q_{n}$", fontsize=_FONT, color=_style.TEXT, ha="center")
     ax.legend(loc="upper left", fontsize=_FONT - 1, framealpha=0.9)
+    _name_keys(fig, ax, nose(q))
     return fig
+
+
+def _name_keys(fig: Figure, ax: Axes, points: np.ndarray, gap: float = 16.0) -> None:
+    r"""Name the keys :math:`q_0, q_1, \dots` at ``points`` (n, 3) on the picture: each name
+    ``gap`` pixels from its key, on the side away from the nearest other key as drawn (two keys
+    far apart on the sphere can land close together in the view), else away from the middle
+    of the sphere; placed in figure coordinates once the layout is settled."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    fig.set_layout_engine("none")  # keep the settled layout: the names are placed on it
+    size = np.array(canvas.get_width_height(), dtype=float)
+    pixels = _projected(ax, points)
+    middle = _projected(ax, np.zeros((1, 3)))[0]
+    for n, here in enumerate(pixels):
+        others = np.delete(pixels, n, axis=0)
+        nearest = others[np.argmin(np.linalg.norm(others - here, axis=1))]
+        away = here - nearest if np.linalg.norm(here - nearest) < 4.0 * gap else here - middle
+        away = away / max(np.linalg.norm(away), 1e-9)
+        at = (here + gap * away) / size
+        fig.text(at[0], at[1], f"$q_{n}$", fontsize=_FONT, color=_style.TEXT, ha="center",
+                 va="center", gid="key name")
 
 
 def cover_picture(axis: ArrayLike = (0.3, -0.2, 1.0), angle: float = 2.2, steps: int = 5) -> Figure:
@@ -374,8 +396,10 @@ def cover_picture(axis: ArrayLike = (0.3, -0.2, 1.0), angle: float = 2.2, steps:
     :func:`rotors.quaternion.slerp` from 1 to the turn by ``angle`` about ``axis``
     (:func:`rotors.quaternion.from_axis_angle`) gives equal steps of one turn; the darts grow
     less faint along the way, each carried round the axis by its own turn; the path they ride
-    on is drawn, and the axis. One 3D panel,
-    6.4 x 3.6 inches.
+    on is drawn, and the axis. One 3D panel, 6.4 inches wide and as high as the picture: the
+    view is cropped to what it draws (the limits close round the drawn points, then zoomed and
+    centred until they fill the figure), so no part of the box stays empty. Save it without
+    ``bbox_inches="tight"``, which would cut it to the 3D panel's square.
 
     Examples
     --------
@@ -389,9 +413,9 @@ def cover_picture(axis: ArrayLike = (0.3, -0.2, 1.0), angle: float = 2.2, steps:
         raise ValueError(f"steps must be 2 to 12, got {steps}")
     end = quaternion.from_axis_angle(k, angle)
     start = np.array([1.0, 0.0, 0.0, 0.0])
-    fig = Figure(figsize=(6.4, 3.6), layout="constrained", facecolor=_FACE)
+    fig = Figure(figsize=(6.4, 3.6), facecolor=_FACE)
     ax = _space(fig, (1, 1, 1), limit=2.2, elev=20, azim=-75)
-    ax.set_box_aspect((1.0, 1.0, 0.55), zoom=1.45)
+    ax.set_position((0.0, 0.0, 1.0, 1.0))  # the whole figure: no margins to stay empty
     e1 = np.cross(k, [0.0, 0.0, 1.0]) if abs(k[2]) < 0.9 else np.cross(k, [1.0, 0.0, 0.0])
     arm = 1.4 * np.cross(e1, k) / np.linalg.norm(e1)  # each dart rides round the axis
     path = quaternion.slerp(start, end, np.linspace(0.0, 1.0, 60))
@@ -399,9 +423,14 @@ def cover_picture(axis: ArrayLike = (0.3, -0.2, 1.0), angle: float = 2.2, steps:
     ax.plot(
         *np.stack([-1.2 * k, 1.2 * k]).T, color=_style.AXIS, ls=_style.AXIS_DASH, lw=1.4, gid="axis"
     )
+    drawn = [quaternion.rotate(path, arm), np.stack([-1.2 * k, 1.2 * k])]
     for n, s in enumerate(np.linspace(0.0, 1.0, steps)):
         last = n == steps - 1
         q = quaternion.slerp(start, end, s)
+        at = quaternion.rotate(q, arm)
+        drawn.append(at + 0.7 * _DART @ quaternion.to_matrix(q).T)
+        if last:  # its axes, named at 1.22 of their length
+            drawn.append(at + 0.7 * 1.3 * quaternion.to_matrix(q).T)
         _dart(
             ax,
             q,
@@ -413,4 +442,52 @@ def cover_picture(axis: ArrayLike = (0.3, -0.2, 1.0), angle: float = 2.2, steps:
             axes=last,
         )
     ax.set_axis_off()
+    _crop(ax, fig, np.concatenate(drawn))
     return fig
+
+
+def _projected(ax: Axes, points: np.ndarray) -> np.ndarray:
+    """Where 3D ``points`` (n, 3) land on ``ax``'s canvas, in pixels (n, 2)."""
+    from mpl_toolkits.mplot3d import proj3d
+
+    x, y, _ = proj3d.proj_transform(*points.T, ax.get_proj())
+    return ax.transData.transform(np.column_stack([x, y]))
+
+
+def _crop(ax: Axes, fig: Figure, points: np.ndarray, margin: float = 0.03) -> None:
+    """Fit the 3D view to ``points`` (n, 3), everything ``ax`` draws: one scale on every axis,
+    the view zoomed until their picture fills the figure up to ``margin`` on its tighter side,
+    and moved so that the picture's middle is the figure's."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    half = max(float((hi - lo).max()) / 2.0, 1e-9)
+    centre = (lo + hi) / 2.0
+
+    def frame(c: np.ndarray, zoom: float) -> np.ndarray:
+        for name, middle in zip("xyz", c):
+            getattr(ax, f"set_{name}lim")(middle - half, middle + half)
+        ax.set_box_aspect((1.0, 1.0, 1.0), zoom=zoom)
+        canvas.draw()
+        return _projected(ax, points)
+
+    # an Axes3D draws in a square and clips to it: let the picture use the whole figure
+    for artist in (*ax.get_lines(), *ax.collections, *ax.texts):
+        artist.set_clip_on(False)
+    canvas = FigureCanvasAgg(fig)
+    pixels = frame(centre, 1.0)
+    # the figure takes the picture's shape, at its width
+    width = fig.get_figwidth()
+    aspect = float(np.ptp(pixels[:, 1]) / np.ptp(pixels[:, 0]))
+    fig.set_figheight(float(np.clip(width * aspect, 0.35 * width, 0.8 * width)))
+    size = np.array(canvas.get_width_height(), dtype=float)
+    pixels = frame(centre, 1.0)
+    zoom = float(np.min((1.0 - 2.0 * margin) * size / np.ptp(pixels, axis=0)))
+    pixels = frame(centre, zoom)
+    # the view's pixels per unit step along x, y and z, measured: move the centre so that the
+    # picture's middle lands on the figure's
+    here = _projected(ax, centre[None])[0]
+    steps = np.array([_projected(ax, (centre + 0.1 * half * e)[None])[0] - here
+                      for e in np.eye(3)]).T / (0.1 * half)
+    miss = size / 2.0 - (pixels.min(axis=0) + pixels.max(axis=0)) / 2.0
+    frame(centre - np.linalg.lstsq(steps, miss, rcond=None)[0], zoom)
