@@ -254,13 +254,13 @@ def test_split_figure_draws_the_split(v, axis, angle):
     np.testing.assert_allclose(e_stop, turned_perp / np.linalg.norm(turned_perp), atol=1e-12)
 
 
-def test_split_figure_labels_and_light_face():
+def test_split_figure_labels_and_transparent_face():
     fig = plotting.space_split()
     texts = [t.get_text() for t in fig.axes[0].texts]
     for name in (r"$\mathbf{u}$", r"$\mathbf{v}$", r"$\mathbf{v}_\parallel$",
                  r"$\mathbf{v}_\perp$", r"$\mathbf{u}\times\mathbf{v}_\perp$", r"$\theta$"):
         assert name in texts
-    assert fig.get_facecolor()[:3] == (1.0, 1.0, 1.0)
+    assert fig.get_facecolor()[3] == 0.0  # transparent: the figure sits on the page, light or dark
 
 
 def test_split_figure_for_a_vector_on_the_axis():

@@ -250,7 +250,7 @@ def test_cycle_figure_draws_units_at_the_cross_products():
     labels = [t.get_text() for t in space.texts]
     assert any(t.startswith("$k = ij$") for t in labels)
     assert any(t.startswith("$i = jk$") for t in labels)
-    assert fig.get_facecolor()[:3] == (1.0, 1.0, 1.0)
+    assert fig.get_facecolor()[3] == 0.0  # transparent: the figure sits on the page, light or dark
 
 
 def test_cycle_figure_arrows_run_i_to_j_to_k():

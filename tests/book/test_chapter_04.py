@@ -236,10 +236,9 @@ def test_left_right_figure_refuses_a_vector_along_the_axis():
         plotting.left_right_turn((0.0, 0.0, 2.0), (0.0, 0.0, 1.0))
 
 
-def test_figures_have_an_opaque_light_face_for_dark_pages():
+def test_figures_have_a_transparent_face_for_either_page():
     for fig in (plotting.fourth_dimension_leak(), plotting.left_right_turn()):
-        r, g, b, alpha = fig.get_facecolor()
-        assert alpha == 1.0 and min(r, g, b) > 0.9
+        assert fig.get_facecolor()[3] == 0.0
 
 
 def test_each_proof_of_the_chapter_takes_under_two_cpu_seconds():

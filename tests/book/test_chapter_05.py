@@ -363,7 +363,6 @@ def test_figures_refuse_degenerate_vectors():
         plotting.two_reflections(0.5, (0.0, 0.0, 1.0))
 
 
-def test_figures_have_an_opaque_light_face_for_dark_pages():
+def test_figures_have_a_transparent_face_for_either_page():
     for fig in (plotting.two_reflections(), plotting.two_planes()):
-        r, g, b, alpha = fig.get_facecolor()
-        assert alpha == 1.0 and min(r, g, b) > 0.9
+        assert fig.get_facecolor()[3] == 0.0

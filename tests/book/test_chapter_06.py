@@ -298,4 +298,4 @@ def test_double_cover_figure_draws_the_half_angle_path_and_its_matrix():
     # the 2 pi mark is drawn in both panels
     for ax in (top, bottom):
         assert any(np.allclose(line.get_xdata(), 2.0 * np.pi) for line in ax.get_lines())
-    assert fig.get_facecolor()[3] == 1.0  # opaque: readable on a dark page
+    assert fig.get_facecolor()[3] == 0.0  # transparent: the figure sits on the page, light or dark

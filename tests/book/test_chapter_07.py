@@ -301,7 +301,7 @@ def test_gimbal_figure_draws_constant_entries_only_at_the_lock():
         else:
             assert np.count_nonzero(spread < 1e-14) == 1  # only R31 = -sin(beta)
             assert spread[6] < 1e-14
-    assert fig.get_facecolor()[3] == 1.0
+    assert fig.get_facecolor()[3] == 0.0  # transparent: the figure sits on the page, light or dark
 
 
 # --- thm-euler-composition -----------------------------------------------------------------------

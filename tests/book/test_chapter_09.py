@@ -127,7 +127,7 @@ def test_small_angle_figure_draws_those_errors():
     approx = np.concatenate([np.ones((9, 1)), half], axis=1)
     np.testing.assert_allclose(lines["quaternion distance"].get_ydata(), np.linalg.norm(exact - approx, axis=1))
     np.testing.assert_allclose(lines["rotation angle error"].get_ydata(), qt.angle_between(exact, approx))
-    assert fig.get_facecolor()[3] == 1.0  # opaque: legible in the dark theme
+    assert fig.get_facecolor()[3] == 0.0  # transparent: the figure sits on the page, light or dark
 
 
 # --- thm-kinematics-body / thm-kinematics-world -----------------------------------------------------
@@ -271,4 +271,4 @@ def test_error_axes_figure_draws_the_body_axis_and_its_rotation():
     shaft = np.asarray(arrows["world error"]._segments3d)[0]  # 3D segments, before projection
     direction = shaft[1] - shaft[0]
     assert abs(abs(direction @ u_w) / np.linalg.norm(direction) - 1) < 1e-9
-    assert fig.get_facecolor()[3] == 1.0
+    assert fig.get_facecolor()[3] == 0.0  # transparent: the figure sits on the page, light or dark

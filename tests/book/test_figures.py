@@ -50,15 +50,6 @@ def test_plotting_exports_only_functions_that_return_a_figure(name):
 
 
 @pytest.mark.parametrize("name", FIGURES)
-def test_figures_have_an_opaque_light_face_for_the_dark_theme(name):
-    fig = FIGURES[name]()
-    assert isinstance(fig, Figure)
-    for rgba in (fig.get_facecolor(), fig.axes[0].get_facecolor()):
-        assert rgba[3] == 1.0, "a transparent face would put dark text on the dark page"
-        assert min(rgba[:3]) > 0.9
-
-
-@pytest.mark.parametrize("name", FIGURES)
 def test_labels_stay_inside_the_axes_and_do_not_overlap(name):
     fig = FIGURES[name]()
     ax = fig.axes[0]
@@ -242,7 +233,7 @@ def _every_figure():
 
 EVERY_FIGURE = _every_figure()
 PHONE_COLUMN_PX = 358  # the text column of a 390 px wide phone
-SMALLEST_TEXT_PX = 6.5  # the smallest text a figure may show there, in CSS pixels
+SMALLEST_TEXT_PX = 9.0  # the smallest text a figure may show there, in CSS pixels
 
 
 def relative_luminance(color) -> float:
@@ -261,13 +252,11 @@ def test_every_plotting_function_is_checked_here():
     assert sorted(EVERY_FIGURE) == sorted(plotting.__all__)
 
 
-@pytest.mark.parametrize("name", [
-    pytest.param(n, marks=pytest.mark.xfail(reason="error_axes (ch. 9) is 7.2 in wide: its "
-                                                   "smallest text is 6.2 px on a phone", strict=True))
-    if n == "error_axes" else n for n in sorted(EVERY_FIGURE)])
+@pytest.mark.parametrize("name", sorted(EVERY_FIGURE))
 def test_figure_text_is_legible_on_a_phone(name):
     """The book shows a figure at the column's width: on a phone (358 px) its smallest text,
-    scaled down with it, must stay at least 7 px high."""
+    scaled down with it, must stay at least 9 px high (the browser test measures the same on
+    the built pages)."""
     fig = EVERY_FIGURE[name]()
     FigureCanvasAgg(fig).draw()
     natural_px = fig.get_figwidth() * 96.0  # the SVG's width at 96 CSS px per inch
@@ -283,24 +272,35 @@ def test_figure_text_is_legible_on_a_phone(name):
 
 
 @pytest.mark.parametrize("name", sorted(EVERY_FIGURE))
-def test_figure_lines_contrast_with_the_face_on_both_themes(name):
-    """Figures keep an opaque light face in the dark theme too, so every drawn line is seen
-    against that face, never against the page: the face must be opaque, and every line that
-    stands for data (a legend entry or a gid) must stand out from it."""
+def test_figures_are_drawn_on_a_transparent_face_in_ink_for_both_pages(name):
+    """Every figure sits on the page itself, light or dark (no pale slab in the dark theme):
+    its face and its panels' faces are transparent, every text is grey or a colour of the
+    vocabulary, and every line that stands for data (a legend entry or a gid) keeps a contrast
+    of at least 2.4:1 against the white page and against the dark one."""
+    from rotors.book import _style
+
     fig = EVERY_FIGURE[name]()
-    assert to_rgba(fig.get_facecolor())[3] == 1.0
+    assert to_rgba(fig.get_facecolor())[3] == 0.0
+    pages = ("white", _style.DARK_PAGE)
     faint = []
     for ax in fig.axes:
-        face = ax.get_facecolor()
-        assert face[3] == 1.0 or not ax.patch.get_visible() or to_rgba(fig.get_facecolor()) == face
+        assert to_rgba(ax.get_facecolor())[3] == 0.0 or not ax.patch.get_visible()
         for ln in ax.get_lines():
             if ln.get_label().startswith("_") and not ln.get_gid():
                 continue  # guides: grids, zero lines, marks
             if ln.get_zorder() <= 0:
                 continue  # drawn beneath the data on purpose (pale guides)
-            ratio = contrast(ln.get_color(), face if face[3] == 1.0 else fig.get_facecolor())
-            if ratio < 2.4:
-                faint.append((ln.get_label(), ln.get_gid(), ln.get_color(), round(ratio, 2)))
+            for page in pages:
+                ratio = contrast(ln.get_color(), page)
+                if ratio < 2.4:
+                    faint.append((ln.get_label(), ln.get_gid(), ln.get_color(), page,
+                                  round(ratio, 2)))
+    from matplotlib.text import Text
+    for text in fig.findobj(Text):
+        if text.get_visible() and text.get_text().strip():
+            for page in pages:
+                if contrast(text.get_color(), page) < 2.4:
+                    faint.append((text.get_text()[:20], text.get_color(), page))
     assert faint == []
 
 
@@ -314,8 +314,11 @@ def test_the_nine_matrix_entries_differ_in_hue_or_in_lightness_and_dash(name):
     ax = fig.axes[-1]
     entries = {ln.get_label(): ln for ln in ax.get_lines() if ln.get_label().startswith("$R_")}
     assert len(entries) == 9
+    from rotors.book import _style
+
     for label, ln in entries.items():
-        assert contrast(ln.get_color(), ax.get_facecolor()) >= 3.0, label
+        for page in ("white", _style.DARK_PAGE):  # the figure's face is transparent
+            assert contrast(ln.get_color(), page) >= 3.0, label
     for a, la in entries.items():
         for b, lb in entries.items():
             if a >= b:

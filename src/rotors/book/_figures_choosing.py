@@ -2,8 +2,8 @@ r"""Figures of chapter 10 (choosing a representation).
 
 Re-exported by :mod:`rotors.book.plotting`. The figures draw what the measurements of
 :mod:`rotors.book.compare` return (one motion read back in four representations; long chains of
-products, their drift and its repair), on an opaque light face, so that they read the same in
-the book's light and dark themes.
+products, their drift and its repair), on a transparent face in ink that reads on the book's
+light and dark pages alike (:func:`rotors.book._style.for_both_pages`).
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ from .compare import readback
 
 __all__ = ["readback_figure", "drift_figure"]
 
-_FACE = "#fbfbf8"  # light and opaque: dark text on it stays legible in a dark theme
+_FACE = "none"  # transparent: the figure sits on the page, light or dark (plotting.py)
 _FONT = 10
 
 

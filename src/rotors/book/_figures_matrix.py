@@ -1,8 +1,9 @@
 r"""Figures of chapters 6 and 7 (rotation matrices, conversions, Euler angles).
 
 Re-exported by :mod:`rotors.book.plotting`. Each function computes what it draws with
-:mod:`rotors.quaternion` and returns a :class:`matplotlib.figure.Figure` with an opaque light
-face colour, so that the figure reads the same in the book's light and dark themes.
+:mod:`rotors.quaternion` and returns a :class:`matplotlib.figure.Figure` on a transparent
+face, in ink that reads on the book's light and dark pages alike
+(:func:`rotors.book._style.for_both_pages`).
 """
 
 from __future__ import annotations
@@ -18,17 +19,17 @@ from . import _style
 
 __all__ = ["double_cover", "matrix_to_quaternion_error", "gimbal_lock"]
 
-_FACE = "#fbfbf8"  # light and opaque: dark text on it stays legible in a dark theme
+_FACE = "none"  # transparent: the figure sits on the page, light or dark (plotting.py)
 _COMPONENTS = ("$s$", "$x$", "$y$", "$z$")
 # The nine entries of a rotation matrix, told apart by two cues: the row by the hue (x, y, z:
 # vermilion, bluish green, blue, the book's axis colours), the column by the lightness and the
-# dash (dark solid, middle dashed, light dotted). Any two entries differ in hue or in lightness
-# and dash, every colour keeps a contrast of at least 3:1 against the face
-# (tests/book/test_figures.py), and two entries of one column stay apart for colour-blind readers
-# (tests/book/test_colours.py).
-_ENTRY_COLORS = (("#933208", "#cc450b", "#f36021"),
-                 ("#00573f", "#008060", "#00a075"),
-                 ("#134fa8", "#1d6ee6", "#5290ec"))
+# dash (darker solid, middle dashed, lighter dotted; relative luminance 0.135, 0.19 and 0.265).
+# Any two entries differ in hue or in lightness and dash, every colour keeps a contrast of at
+# least 3:1 against the white page and the dark one (tests/book/test_figures.py), and two
+# entries of one column stay apart for colour-blind readers (tests/book/test_colours.py).
+_ENTRY_COLORS = (("#b73e0a", "#d6490c", "#f35b19"),
+                 ("#007658", "#008a67", "#00a178"),
+                 ("#1762d1", "#2976e7", "#4d8deb"))
 _ENTRY_DASHES = ("-", (0, (5.0, 1.8)), (0, (1.2, 1.4)))
 _ENTRY_WIDTHS = (1.5, 1.6, 2.1)  # a dotted line needs more ink to read as a line
 
@@ -259,9 +260,8 @@ def gimbal_lock(seq: str = "ZYX", first: float = 0.5, third: float = 0.2,
         # the idea of the panel, read off what it draws: one rotation, or a turning body
         still = np.ptp(entries, axis=0).max() < 1e-9
         ax.set_title(rf"$\beta = {np.degrees(beta):.4g}°$: "
-                     + ("one rotation for every $\\lambda$" if still else "the body turns"))
-        ax.set_xlabel(r"$\lambda$ (degrees): angles "
-                      r"$(\alpha_0 + \lambda,\ \beta,\ \gamma_0 + \lambda)$", fontsize=9)
+                     + ("one rotation" if still else "the body turns"))
+        ax.set_xlabel(r"$\lambda$ (degrees)", fontsize=9)
         ax.set_xticks(np.degrees([-trade, -0.5 * trade, 0.0, 0.5 * trade, trade]))
         ax.set_ylim(-1.1, 1.1)
         ax.grid(True, color="0.9")

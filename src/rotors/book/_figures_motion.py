@@ -2,8 +2,8 @@ r"""Figures of chapters 8 and 9 (interpolation, attitude error, kinematics).
 
 Re-exported by :mod:`rotors.book.plotting`. Each function computes what it draws with
 :mod:`rotors.quaternion` (or draws exactly the arrays it is given) and returns a
-:class:`matplotlib.figure.Figure` with an opaque light face colour, so that the figure reads
-the same in the book's light and dark themes.
+:class:`matplotlib.figure.Figure` on a transparent face, in ink that
+reads on the book's light and dark pages alike (:func:`rotors.book._style.for_both_pages`).
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ __all__ = [
     "gyro_integration", "error_axes",
 ]
 
-_FACE = "#fbfbf8"  # light and opaque: dark text on it stays legible in a dark theme
+_FACE = "none"  # transparent: the figure sits on the page, light or dark (plotting.py)
 _FONT = 10
 _GUIDE = "0.6"
 _COLORS = _style.METHODS
@@ -336,8 +336,11 @@ def error_axes(q_ref: ArrayLike, q_est: ArrayLike) -> Figure:
     body = quaternion.to_rotvec(quaternion.mul(quaternion.conj(ref), est))
     world = quaternion.to_rotvec(quaternion.mul(est, quaternion.conj(ref)))
     u_b, u_w = body / np.linalg.norm(body), world / np.linalg.norm(world)
-    fig = Figure(figsize=(7.2, 3.8), layout="constrained", facecolor=_FACE)
+    fig = Figure(figsize=(6.4, 3.6), layout="constrained", facecolor=_FACE)
     frame = quaternion.to_matrix(ref)
+    # the body's axes in the book's x, y, z colours; the body error in pink, the world error
+    # in ochre, each one colour wherever it is drawn
+    body_colour, world_colour = _style.SERIES[3], _style.SERIES[4]
     names = ("x", "y", "z")
     for n, title in enumerate(("in the reference body", "in the world")):
         ax = fig.add_subplot(1, 2, n + 1, projection="3d", facecolor=_FACE)
@@ -350,18 +353,22 @@ def error_axes(q_ref: ArrayLike, q_est: ArrayLike) -> Figure:
                 ax.text(*(1.08 * np.eye(3)[j]), f"${names[j].upper()}$", color="0.4",
                         fontsize=_FONT)
                 axis, label, style = frame[:, j], f"${names[j]}_b$", "--"
-            ax.quiver(0, 0, 0, *axis, color=f"C{j + 2}", lw=1.2, linestyle=style,
+            ax.quiver(0, 0, 0, *axis, color=_style.AXES[j], lw=1.2, linestyle=style,
                       arrow_length_ratio=0.08)
-            ax.text(*(1.1 * axis), label, color=f"C{j + 2}", fontsize=_FONT)
+            ax.text(*(1.1 * axis), label, color=_style.AXES[j], fontsize=_FONT)
         if n == 0:
-            ax.quiver(0, 0, 0, *u_b, color="C0", lw=2.6, arrow_length_ratio=0.1, gid="body error")
-            ax.text(*(1.15 * u_b), "axis of $e_b$", color="C0", fontsize=_FONT)
+            ax.quiver(0, 0, 0, *u_b, color=body_colour, lw=2.6, arrow_length_ratio=0.1,
+                      gid="body error")
+            ax.text(*(1.15 * u_b), "axis of $e_b$", color=body_colour, fontsize=_FONT)
         else:
-            ax.quiver(0, 0, 0, *u_w, color="C1", lw=2.6, arrow_length_ratio=0.1, gid="world error")
-            ax.text(*(1.15 * u_w), "axis of $e_w = R\\,e_b$", color="C1", fontsize=_FONT)
-            ax.quiver(0, 0, 0, *u_b, color="C0", lw=1.6, linestyle=":", arrow_length_ratio=0.1,
-                      gid="mix-up")
-            ax.text(*(1.15 * u_b), "$e_b$'s numbers", color="C0", fontsize=_FONT - 1)
+            ax.quiver(0, 0, 0, *u_w, color=world_colour, lw=2.6, arrow_length_ratio=0.1,
+                      gid="world error")
+            ax.text(*(1.15 * u_w), "$e_w = R\\,e_b$", color=world_colour, fontsize=_FONT,
+                    ha="right")
+            ax.quiver(0, 0, 0, *u_b, color=body_colour, lw=1.6, linestyle=":",
+                      arrow_length_ratio=0.1, gid="mix-up")
+            ax.text(*(1.15 * u_b), "$e_b$'s numbers", color=body_colour, fontsize=_FONT - 1,
+                    ha="left")
         for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
             setter(-1.0, 1.0)
         ax.set_box_aspect((1, 1, 1))

@@ -13,8 +13,7 @@ from . import _style
 
 _CIRCLE = planar.rotor(np.linspace(0.0, 2.0 * np.pi, 361))
 
-#: An opaque light face: the figures stay legible on the dark theme's dark page as well.
-_FACE = "white"
+_FACE = "none"  # transparent: the figure sits on the page, light or dark (plotting.py)
 _FONT = 11  # points; the figures are at most 6.4 in wide, so this stays legible on a phone
 _GUIDE = "0.6"  # circle, axes and annotations: a mid grey, visible on white and on dark
 

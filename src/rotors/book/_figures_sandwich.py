@@ -20,7 +20,7 @@ from . import _style
 __all__ = ["fourth_dimension_leak", "left_right_turn", "two_reflections"]
 
 #: A light face colour of its own keeps black text readable on a dark page.
-_FACE = "white"
+_FACE = "none"  # transparent: the figure sits on the page, light or dark (plotting.py)
 _GREY = "0.55"
 
 

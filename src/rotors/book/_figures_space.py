@@ -18,7 +18,7 @@ from . import _style
 __all__ = ["space_split", "hamilton_cycle"]
 
 #: A light face colour of its own keeps the text readable on a dark page.
-_FACE = "white"
+_FACE = "none"  # transparent: the figure sits on the page, light or dark (plotting.py)
 _GREY = "0.45"
 #: Where the names of the x, y and z units sit, relative to the arrow tips.
 _CYCLE_OFFSETS = np.array([[0.2, -0.05, -0.1], [0.0, 0.3, -0.1], [0.0, 0.32, 0.02]])

@@ -27,7 +27,7 @@ __all__ = [
     "cover_picture",
 ]
 
-_FACE = "white"
+_FACE = "none"  # transparent: the figure sits on the page, light or dark (plotting.py)
 _FONT = 11
 _DART = np.array(
     [[0.9, 0.0, 0.0], [-0.45, 0.55, 0.0], [-0.45, -0.55, 0.0], [-0.2, 0.0, 0.0], [-0.45, 0.0, 0.35]]

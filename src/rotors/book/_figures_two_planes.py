@@ -21,7 +21,7 @@ from . import _style
 
 __all__ = ["two_planes"]
 
-_FACE = "white"
+_FACE = "none"  # transparent: the figure sits on the page, light or dark (plotting.py)
 _GUIDE = "0.6"
 _COLOURS = {"start": _style.V, "left": _style.LEFT["color"], "sandwich": _style.ROTATED}
 _LABELS = {"start": "start", "left": r"after $p\,\cdot$", "sandwich": r"after $p\,\cdot\,p^*$"}

@@ -178,3 +178,171 @@ def difference(a: str, b: str, deficiency: str = "none") -> float:
 
     la, lb = (np.array(_lab(simulated(c, deficiency))) for c in (a, b))
     return float(np.linalg.norm(la - lb))
+
+
+# --- figures on either page -----------------------------------------------------------------------
+#: Every static figure is drawn on a transparent face, like the animations: a grey of a
+#: figure (text, ticks, frames, guides, grids) becomes one of three greys that read on the
+#: white page and on the dark one alike; a colour (the vocabulary above) stays as it is.
+FAINT = (0.5, 0.5, 0.5, 0.22)
+#: The face of a legend: a light veil over the lines behind it, on either page.
+LEGEND_FACE = (0.5, 0.5, 0.5, 0.12)
+#: The panes of a 3D panel: a trace of grey, so the box reads as a box without a pale slab.
+PANE = (0.5, 0.5, 0.5, 0.06)
+
+
+def page_grey(rgba) -> tuple[float, float, float, float]:
+    """The colour that stands for ``rgba`` on a transparent face: a grey (r, g and b within
+    0.02 of each other) becomes :data:`TEXT` if dark (sRGB value up to 0.55: black text,
+    ticks, frames, dark guides), :data:`GUIDE` if middling (up to 0.8) and :data:`FAINT` if
+    light (grids, pale guides; near-white faces become transparent); a colour is returned
+    unchanged. Alpha is kept (multiplied, for :data:`FAINT`).
+
+    Examples
+    --------
+    >>> from matplotlib.colors import to_hex
+    >>> to_hex(page_grey((0.0, 0.0, 0.0, 1.0))) == TEXT.lower()
+    True
+    >>> page_grey((0.9, 0.9, 0.9, 1.0)) == FAINT
+    True
+    >>> page_grey((1.0, 1.0, 1.0, 1.0))[3]
+    0.0
+    >>> page_grey((0.835, 0.369, 0.0, 1.0))   # the x axis's vermilion stays
+    (0.835, 0.369, 0.0, 1.0)
+    """
+    from matplotlib.colors import to_rgba
+
+    r, g, b, a = (float(c) for c in to_rgba(rgba))
+    if max(r, g, b) - min(r, g, b) >= 0.02 or a == 0.0:
+        return r, g, b, a
+    value = (r + g + b) / 3.0
+    if value > 0.97:
+        return r, g, b, 0.0
+    if value <= 0.55:
+        return (*to_rgba(TEXT)[:3], a)
+    if value <= 0.8:
+        return (*to_rgba(GUIDE)[:3], a)
+    return (*FAINT[:3], FAINT[3] * a)
+
+
+def _restyle(fig):
+    """Put ``fig`` (just drawn, owned by the caller) on a transparent face with
+    :func:`page_grey` inks; return it."""
+    import numpy as np
+    from matplotlib.collections import Collection
+    from matplotlib.colors import to_rgba
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    from matplotlib.text import Text
+
+    def greys(colours):
+        array = np.atleast_2d(colours)
+        return [page_grey(c) for c in array] if array.size else colours
+
+    def recolour(get, put):
+        """Set the page grey of a colour only where it differs: a colour stays as it was
+        written (a name or hex), so that what a figure drew can be read back."""
+        colour = get()
+        if isinstance(colour, str) and colour in ("none", "None", "auto"):
+            return
+        grey = page_grey(colour)
+        if not np.allclose(grey, to_rgba(colour)):
+            put(grey)
+
+    fig.set_facecolor("none")
+    legends = [*fig.legends, *(ax.get_legend() for ax in fig.axes)]
+    frames = {id(lg.get_frame()) for lg in legends if lg is not None}
+    for ax in fig.axes:
+        ax.set_facecolor("none")
+        if hasattr(ax, "zaxis"):  # a 3D panel: its panes
+            for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+                axis.set_pane_color(PANE)
+        ax.tick_params(which="both", color=TEXT, labelcolor=TEXT)
+    for artist in fig.findobj():
+        if isinstance(artist, (Text, Line2D)):
+            recolour(artist.get_color, artist.set_color)
+        if isinstance(artist, Line2D):
+            recolour(artist.get_markerfacecolor, artist.set_markerfacecolor)
+            recolour(artist.get_markeredgecolor, artist.set_markeredgecolor)
+        elif isinstance(artist, Text):
+            continue
+        elif id(artist) in frames:
+            artist.set_alpha(None)  # a legend's framealpha would override the veil's alpha
+            artist.set_facecolor(LEGEND_FACE)
+            artist.set_edgecolor(FAINT)
+        elif isinstance(artist, Patch) and artist is not fig.patch:
+            if to_rgba(artist.get_facecolor())[3] > 0:
+                artist.set_facecolor(page_grey(artist.get_facecolor()))
+            artist.set_edgecolor(page_grey(artist.get_edgecolor()))
+        elif isinstance(artist, Collection) and not hasattr(artist, "_facecolor3d"):
+            artist.set_edgecolor(greys(artist.get_edgecolor()))
+            artist.set_facecolor(greys(artist.get_facecolor()))
+    for ax in fig.axes:
+        ax.patch.set_facecolor("none")
+    return _legible_on_a_phone(fig)
+
+
+#: The text column of a phone 390 px wide, in CSS pixels, and the smallest text a figure may
+#: show there (the book shows a figure at the column's width, scaled down with it).
+PHONE_COLUMN_PX = 358
+SMALLEST_TEXT_PX = 9.0
+
+
+def smallest_text_pt(width_in: float) -> float:
+    """The smallest font size, in points, that a figure ``width_in`` inches wide may use so
+    that its text stays :data:`SMALLEST_TEXT_PX` high on a phone (a point is 4/3 CSS px, an
+    inch 96 px; a figure wider than the phone's column is scaled down to it).
+
+    Examples
+    --------
+    >>> round(smallest_text_pt(6.4), 2), smallest_text_pt(3.0)
+    (11.58, 6.75)
+    """
+    scale = min(1.0, PHONE_COLUMN_PX / (96.0 * width_in))
+    return SMALLEST_TEXT_PX * 0.75 / scale
+
+
+def _legible_on_a_phone(fig):
+    """Enlarge every text of ``fig`` by one factor, if need be, so that the smallest reaches
+    :func:`smallest_text_pt` for its width; the layout engine makes room."""
+    from matplotlib.text import Text
+
+    texts = [t for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()]
+    if not texts:
+        return fig
+    factor = smallest_text_pt(fig.get_figwidth()) / min(t.get_fontsize() for t in texts)
+    if factor > 1.0:
+        for text in fig.findobj(Text):
+            text.set_fontsize(text.get_fontsize() * factor)
+        for ax in fig.axes:  # tick labels made later (at draw) take the axis's size
+            for axis in ax._axis_map.values():
+                size = axis.get_ticklabels()[0].get_fontsize() if axis.get_ticklabels() else None
+                if size:
+                    ax.tick_params(axis=axis.axis_name, which="both", labelsize=size)
+    return fig
+
+
+def for_both_pages(function):
+    """Wrap a figure function so that its figure is drawn for the light and the dark page at
+    once (:func:`page_grey`): a transparent face, grey ink that reads on both, the colours of
+    the vocabulary unchanged. The wrapped function keeps its name, signature and docstring.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> def blank() -> Figure:
+    ...     fig = Figure()
+    ...     fig.add_subplot().set_title("a title")
+    ...     return fig
+    >>> from matplotlib.colors import to_hex
+    >>> fig = for_both_pages(blank)()
+    >>> fig.get_facecolor()[3], to_hex(fig.axes[0].title.get_color()) == TEXT.lower()
+    (0.0, True)
+    """
+    import functools
+
+    @functools.wraps(function)
+    def drawn(*args, **kwargs):
+        return _restyle(function(*args, **kwargs))
+
+    return drawn

@@ -9,6 +9,8 @@ the measurements of chapter 10 in :mod:`rotors.book.compare`.
 
 from __future__ import annotations
 
+from . import _style
+
 from ._figures_choosing import drift_figure, readback_figure
 from ._figures_plane import rotor_product, unit_circle, wrapped_angle
 from ._figures_matrix import double_cover, gimbal_lock, matrix_to_quaternion_error
@@ -31,3 +33,9 @@ __all__ = ["unit_circle", "rotor_product", "wrapped_angle",
            "readback_figure", "drift_figure",
            "turns_do_not_commute", "double_cover_body", "gimbal_axes", "nose_paths",
            "cover_picture"]
+
+# Every figure is drawn for the light and the dark page at once: a transparent face and grey
+# ink that reads on both (rotors.book._style.for_both_pages), like the animations.
+for _name in __all__:
+    globals()[_name] = _style.for_both_pages(globals()[_name])
+del _name
