@@ -559,3 +559,113 @@ def test_the_screenshots_are_saved(site):
         assert site.visit(name, "light", PHONE).screenshot.stat().st_size > 10_000
     index = {f"{v.page} {v.mode} {v.width}": str(v.screenshot) for v in site.visits.values()}
     (site.shots / "screenshots.json").write_text(json.dumps(index, indent=1), encoding="utf-8")
+
+
+# --- static figures: legible on a phone, no light slab in the dark theme, captions' weight -------
+# A static figure is an SVG drawn by rotors.book.plotting: an output image of a cell, or the
+# landing page's picture; the animations' frames (inside .rotors-player) are measured elsewhere.
+FIGURE_IMAGES = "div.cell_output img, figure img"
+SMALLEST_FIGURE_TEXT_PX = 9.0
+
+# For each static figure on the page: its rendered width and the smallest text in it. matplotlib
+# writes each text as glyph paths in a group scaled by fontsize/100 (``scale(s -s)``, in the
+# SVG's points); the rendered size is that, times the image's rendered width over its width in
+# points (sub- and superscripts inside a formula are scaled within their text and not counted).
+FIGURE_TEXT = r"""
+async (selector) => {
+  const images = [...document.querySelectorAll(selector)]
+      .filter(img => !img.closest('.rotors-player') && /\.svg(\?|$)/.test(img.currentSrc || img.src));
+  const found = [];
+  for (const img of images) {
+    img.loading = 'eager';
+    if (!img.complete) await new Promise(r => { img.onload = r; img.onerror = r; });
+    const svg = await (await fetch(img.currentSrc || img.src)).text();
+    const width = parseFloat((svg.match(/<svg[^>]*\swidth="([\d.]+)pt"/) || [])[1]);
+    const scales = [...svg.matchAll(/scale\(([\d.]+) -([\d.]+)\)/g)].map(m => parseFloat(m[1]));
+    const rendered = img.getBoundingClientRect().width;
+    const fig = img.closest('figure[id]');
+    found.push({ src: (img.getAttribute('src') || '').split('/').pop(), figure: fig ? fig.id : '',
+                 rendered: Math.round(rendered), width_pt: width,
+                 smallest_px: scales.length ? Math.min(...scales) * 100 * rendered / width : null });
+  }
+  return found;
+}
+"""
+
+
+def figure_pages() -> list[str]:
+    """The pages that show a static figure: a cell that calls plotting, or a figure directive."""
+    return [p for p in PAGES if re.search(r"\bplotting\.\w+\(|^```\{figure\}", source_of(p),
+                                          flags=re.M)]
+
+
+@pytest.mark.parametrize("name", figure_pages())
+def test_figure_text_is_at_least_9_px_on_a_phone(site, name):
+    """At 390 px every static figure is drawn at the column's width or less, and its smallest
+    text, as rendered, is at least 9 CSS px high."""
+    context = site.context("light", PHONE)
+    try:
+        page = site.open(context, site.base + name + ".html")
+        figures = page.evaluate(FIGURE_TEXT, FIGURE_IMAGES)
+    finally:
+        context.close()
+    assert figures, "the page shows no static figure"
+    small = [f for f in figures if f["smallest_px"] is not None
+             and f["smallest_px"] < SMALLEST_FIGURE_TEXT_PX - 0.05]
+    assert small == [], f"text below {SMALLEST_FIGURE_TEXT_PX} px on a phone"
+
+
+def light_fraction(png: bytes) -> float:
+    """The share of a screenshot's pixels that are light (relative luminance above 0.6)."""
+    import io
+
+    import numpy as np
+    from PIL import Image
+
+    rgb = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=float) / 255.0
+    linear = np.where(rgb <= 0.04045, rgb / 12.92, ((rgb + 0.055) / 1.055) ** 2.4)
+    return float(((linear @ [0.2126, 0.7152, 0.0722]) > 0.6).mean())
+
+
+@pytest.mark.parametrize("name", figure_pages())
+def test_no_figure_sits_on_a_light_slab_in_the_dark_theme(site, name):
+    """In the dark theme each static figure, as the page draws it (its pixels sampled from a
+    screenshot of the image), is mostly dark: a light panel behind it, or a light face in it,
+    would make most of its pixels light."""
+    context = site.context("dark", 1280)
+    slabs, seen = [], 0
+    try:
+        page = site.open(context, site.base + name + ".html")
+        assert page.evaluate("document.documentElement.dataset.theme") == "dark"
+        for image in page.locator(FIGURE_IMAGES).all():
+            if image.evaluate("img => !!img.closest('.rotors-player')"):
+                continue
+            image.scroll_into_view_if_needed()
+            image.evaluate("img => img.complete || new Promise(r => { img.onload = r; })")
+            share = light_fraction(image.screenshot())
+            seen += 1
+            if share > 0.08:
+                slabs.append((image.get_attribute("src")[-40:], round(share, 3)))
+            background = image.evaluate("img => getComputedStyle(img).backgroundColor")
+            assert background in ("rgba(0, 0, 0, 0)", "transparent"), background
+    finally:
+        context.close()
+    assert seen > 0
+    assert slabs == [], "figures whose pixels are mostly light in the dark theme"
+
+
+@pytest.mark.parametrize("name", [p for p in figure_pages() if p.startswith("chapters/")][:3])
+def test_captions_and_their_math_share_one_weight(site, name):
+    """A caption's words are set in the body text's weight, as its inline math is."""
+    context = site.context("light", 1280)
+    try:
+        page = site.open(context, site.base + name + ".html")
+        weights = page.evaluate("""() => [...document.querySelectorAll('figcaption')].map(c => {
+            const math = c.querySelector('mjx-container');
+            return [getComputedStyle(c.querySelector('p') || c).fontWeight,
+                    math ? getComputedStyle(math).fontWeight : '400'];
+        })""")
+    finally:
+        context.close()
+    assert weights, "no captions"
+    assert all(words == math == "400" for words, math in weights), weights

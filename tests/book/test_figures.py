@@ -232,7 +232,7 @@ def _every_figure():
 
 
 EVERY_FIGURE = _every_figure()
-PHONE_COLUMN_PX = 358  # the text column of a 390 px wide phone
+PHONE_COLUMN_PX = 340  # the width of a figure on a 390 px wide phone (as _style measured it)
 SMALLEST_TEXT_PX = 9.0  # the smallest text a figure may show there, in CSS pixels
 
 
@@ -254,12 +254,14 @@ def test_every_plotting_function_is_checked_here():
 
 @pytest.mark.parametrize("name", sorted(EVERY_FIGURE))
 def test_figure_text_is_legible_on_a_phone(name):
-    """The book shows a figure at the column's width: on a phone (358 px) its smallest text,
+    """The book shows a figure at the column's width: on a phone (340 px) its smallest text,
     scaled down with it, must stay at least 9 px high (the browser test measures the same on
     the built pages)."""
     fig = EVERY_FIGURE[name]()
     FigureCanvasAgg(fig).draw()
-    natural_px = fig.get_figwidth() * 96.0  # the SVG's width at 96 CSS px per inch
+    # the SVG's width at 96 CSS px per inch, as saved: cropped to what it draws, 0.1 in round it
+    shown = max(fig.get_figwidth(), fig.get_tightbbox(fig.canvas.get_renderer()).width + 0.2)
+    natural_px = shown * 96.0
     scale = min(1.0, PHONE_COLUMN_PX / natural_px)
     from matplotlib.text import Text
     hidden = {id(label) for ax in fig.axes if not ax.axison  # tick labels of an axes turned off

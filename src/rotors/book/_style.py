@@ -282,9 +282,10 @@ def _restyle(fig):
     return _legible_on_a_phone(fig)
 
 
-#: The text column of a phone 390 px wide, in CSS pixels, and the smallest text a figure may
-#: show there (the book shows a figure at the column's width, scaled down with it).
-PHONE_COLUMN_PX = 358
+#: The width a figure is shown at on a phone 390 px wide, in CSS pixels (measured in the built
+#: book: the column less the output's padding), and the smallest text a figure may show there
+#: (the book shows a figure at most that wide, scaled down with it).
+PHONE_COLUMN_PX = 340
 SMALLEST_TEXT_PX = 9.0
 
 
@@ -296,24 +297,36 @@ def smallest_text_pt(width_in: float) -> float:
     Examples
     --------
     >>> round(smallest_text_pt(6.4), 2), smallest_text_pt(3.0)
-    (11.58, 6.75)
+    (12.2, 6.75)
     """
     scale = min(1.0, PHONE_COLUMN_PX / (96.0 * width_in))
     return SMALLEST_TEXT_PX * 0.75 / scale
 
 
 def _legible_on_a_phone(fig):
-    """Enlarge every text of ``fig`` by one factor, if need be, so that the smallest reaches
-    :func:`smallest_text_pt` for its width; the layout engine makes room."""
+    """Enlarge the texts of ``fig``, if need be, so that the smallest reaches
+    :func:`smallest_text_pt` for the width it is saved at; the layout engine makes room."""
     from matplotlib.text import Text
 
-    texts = [t for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()]
-    if not texts:
-        return fig
-    factor = smallest_text_pt(fig.get_figwidth()) / min(t.get_fontsize() for t in texts)
-    if factor > 1.0:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    canvas = FigureCanvasAgg(fig)
+    for _ in range(4):  # enlarged text can widen the picture a little: measure again
+        texts = [t for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()]
+        if not texts:
+            return fig
+        canvas.draw()
+        # the book saves the picture cropped to what it draws, with 0.1 in round it
+        # (bbox_inches="tight"): that is the width the phone scales down
+        shown = max(fig.get_figwidth(), fig.get_tightbbox(canvas.get_renderer()).width + 0.2)
+        least = smallest_text_pt(shown) * 1.01
+        factor = least / min(t.get_fontsize() for t in texts)
+        if factor <= 1.0 + 1e-9:
+            return fig
+        # the smallest texts grow to the least size, larger ones (titles) by less, so that a
+        # title keeps within the width it was written for
         for text in fig.findobj(Text):
-            text.set_fontsize(text.get_fontsize() * factor)
+            text.set_fontsize(max(least, text.get_fontsize() * factor**0.5))
         for ax in fig.axes:  # tick labels made later (at draw) take the axis's size
             for axis in ax._axis_map.values():
                 size = axis.get_ticklabels()[0].get_fontsize() if axis.get_ticklabels() else None
