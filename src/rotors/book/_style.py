@@ -16,7 +16,9 @@ r"""The book's colour vocabulary, defined once: every figure, animation and scen
   a line style each (:data:`DASHES`);
 - guides (circles, cursors, grid): :data:`GUIDE`; text on a transparent face: :data:`TEXT`.
 
-Every colour drawn on a transparent face (the animations and the orbit scenes) has a relative
+Every figure, animation and orbit scene is drawn on a transparent face (the static figures by
+:func:`for_both_pages`, which greys their text and guides with :func:`page_grey` and makes each
+text at least 9 px on a phone). Every colour drawn there has a relative
 luminance between 0.126 and 0.30, so that it keeps a contrast of at least 3:1 (WCAG's
 non-text contrast) against the book's white page and against its dark page (#14181e);
 ``tests/test_colours.py`` measures this, and that the series of each figure stay apart under
