@@ -146,7 +146,7 @@ ANGLES = np.linspace(0.0, 2 * np.pi, 361)
 def test_readback_figure_draws_the_readback():
     fig = plotting.readback_figure()
     values = compare.readback(ANGLES)
-    assert to_rgba(fig.get_facecolor())[3] == 1.0
+    assert to_rgba(fig.get_facecolor())[3] == 0.0  # transparent: on the page, light or dark
     axes = fig.axes
     assert len(axes) == 4
     for ax, (name, v) in zip(axes, values.items()):
@@ -167,7 +167,7 @@ def test_drift_figure_draws_its_data():
     repair = compare.repair_errors(np.logspace(-8, -2, 4), samples=20)
     fig = plotting.drift_figure(chain, repair)
     top, middle, bottom = fig.axes
-    assert to_rgba(fig.get_facecolor())[3] == 1.0
+    assert to_rgba(fig.get_facecolor())[3] == 0.0  # transparent: on the page, light or dark
     ortho = next(line for line in top.get_lines() if line.get_gid() == "orthogonality")
     assert np.array_equal(ortho.get_xdata(), chain["step"])
     assert np.array_equal(ortho.get_ydata(), chain["orthogonality"])
