@@ -152,7 +152,7 @@ def test_readback_figure_draws_the_readback():
     for ax, (name, v) in zip(axes, values.items()):
         lines = [line for line in ax.get_lines() if line.get_gid() == name]
         assert len(lines) == v.shape[1], name
-        assert to_rgba(ax.get_facecolor())[3] == 1.0
+        assert to_rgba(ax.get_facecolor())[3] == 0.0
         scale = np.degrees(1.0) if name == "Euler angles" else 1.0
         for line, column in zip(lines, v.T):
             y = line.get_ydata()
