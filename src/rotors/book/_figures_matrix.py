@@ -1,8 +1,9 @@
 r"""Figures of chapters 6 and 7 (rotation matrices, conversions, Euler angles).
 
 Re-exported by :mod:`rotors.book.plotting`. Each function computes what it draws with
-:mod:`rotors.quaternion` and returns a :class:`matplotlib.figure.Figure` with an opaque light
-face colour, so that the figure reads the same in the book's light and dark themes.
+:mod:`rotors.quaternion` and returns a :class:`matplotlib.figure.Figure` on a transparent
+face, in ink that reads on the book's light and dark pages alike
+(:func:`rotors.book._style.for_both_pages`).
 """
 
 from __future__ import annotations
@@ -18,17 +19,17 @@ from . import _style
 
 __all__ = ["double_cover", "matrix_to_quaternion_error", "gimbal_lock"]
 
-_FACE = "#fbfbf8"  # light and opaque: dark text on it stays legible in a dark theme
+_FACE = "none"  # transparent: the figure sits on the page, light or dark (plotting.py)
 _COMPONENTS = ("$s$", "$x$", "$y$", "$z$")
 # The nine entries of a rotation matrix, told apart by two cues: the row by the hue (x, y, z:
 # vermilion, bluish green, blue, the book's axis colours), the column by the lightness and the
-# dash (dark solid, middle dashed, light dotted). Any two entries differ in hue or in lightness
-# and dash, every colour keeps a contrast of at least 3:1 against the face
-# (tests/book/test_figures.py), and two entries of one column stay apart for colour-blind readers
-# (tests/book/test_colours.py).
-_ENTRY_COLORS = (("#933208", "#cc450b", "#f36021"),
-                 ("#00573f", "#008060", "#00a075"),
-                 ("#134fa8", "#1d6ee6", "#5290ec"))
+# dash (darker solid, middle dashed, lighter dotted; relative luminance 0.135, 0.19 and 0.265).
+# Any two entries differ in hue or in lightness and dash, every colour keeps a contrast of at
+# least 3:1 against the white page and the dark one (tests/book/test_figures.py), and two
+# entries of one column stay apart for colour-blind readers (tests/book/test_colours.py).
+_ENTRY_COLORS = (("#b73e0a", "#d6490c", "#f35b19"),
+                 ("#007658", "#008a67", "#00a178"),
+                 ("#1762d1", "#2976e7", "#4d8deb"))
 _ENTRY_DASHES = ("-", (0, (5.0, 1.8)), (0, (1.2, 1.4)))
 _ENTRY_WIDTHS = (1.5, 1.6, 2.1)  # a dotted line needs more ink to read as a line
 
@@ -67,13 +68,16 @@ def _pi_ticks(ax, stop: float) -> None:
 
 
 def double_cover(axis: ArrayLike = (2.0, 3.0, 6.0), samples: int = 401) -> Figure:
-    r"""Plot :math:`q(t) = [\cos\tfrac{t}{2}, \mathbf{k}\sin\tfrac{t}{2}]` and its matrix over
-    :math:`0 \le t \le 4\pi`.
+    r"""Plot :math:`q(t) = [\cos\tfrac{t}{2}, \mathbf{k}\sin\tfrac{t}{2}]` and how far
+    :math:`q(t)` and its matrix are from where they started, over :math:`0 \le t \le 4\pi`.
 
     The top panel draws the four components of :math:`q(t)`, followed continuously (no
-    canonical sign is chosen); the bottom panel draws the nine entries of
-    :func:`rotors.quaternion.to_matrix` of the same :math:`q(t)`. Dashed lines mark
-    :math:`t = 2\pi`, where :math:`q = -q(0)` while the matrix is back to the identity.
+    canonical sign is chosen). The bottom panel draws two distances against the same
+    :math:`t`: the quaternion's, :math:`\lVert q(t) - q(0) \rVert`, and the matrix's,
+    :math:`\lVert R(t) - I \rVert` (Frobenius norm) with :math:`R(t)` from
+    :func:`rotors.quaternion.to_matrix`. Dashed lines mark :math:`t = 2\pi`, where the matrix is
+    back at :math:`I` (distance 0) while the quaternion is as far from :math:`q(0)` as a unit
+    quaternion can be (distance 2: :math:`q = -q(0)`); dots mark the two values there.
 
     Parameters
     ----------
@@ -86,34 +90,52 @@ def double_cover(axis: ArrayLike = (2.0, 3.0, 6.0), samples: int = 401) -> Figur
     --------
     >>> from rotors.book import plotting
     >>> fig = plotting.double_cover()
-    >>> [len(ax.get_lines()) for ax in fig.axes]   # + the line at 2 pi and the zero line
-    [6, 11]
+    >>> [line.get_gid() for line in fig.axes[1].get_lines()][:2]
+    ['quaternion distance', 'matrix distance']
     """
     t = np.linspace(0.0, 4.0 * np.pi, samples)
     q = _half_turn_path(axis, t)
-    matrices = quaternion.to_matrix(q).reshape(-1, 9)
-    fig = Figure(figsize=(6.4, 6.0), layout="constrained", facecolor=_FACE)  # phone: 6.4 in at most
+    matrices = quaternion.to_matrix(q)
+    q_far = np.linalg.norm(q - q[0], axis=-1)
+    R_far = np.linalg.norm(matrices - np.eye(3), axis=(-2, -1))
+    fig = Figure(figsize=(6.4, 5.6), layout="constrained", facecolor=_FACE)  # phone: 6.4 in at most
     top, bottom = fig.subplots(2, 1, sharex=True)
     for n, name in enumerate(_COMPONENTS):
         top.plot(t, q[:, n], color=_style.COMPONENTS[n], ls=_style.DASHES[n], lw=1.8, label=name)
-    for n in range(9):
-        bottom.plot(t, matrices[:, n], **_entry_style(n))
+    # one colour per object, hues apart from the components' above: the quaternion in the
+    # rotor's olive, solid; the matrix in indigo, dashed
+    quat, mat = {"color": _style.ROTOR, "ls": "-"}, {"color": _style.SERIES[5], "ls": "--"}
+    bottom.plot(t, q_far, lw=2.0, gid="quaternion distance", **quat)
+    bottom.plot(t, R_far, lw=2.0, gid="matrix distance", **mat)
+    at = 2.0 * np.pi
+    q_at = float(np.linalg.norm(_half_turn_path(axis, np.array([at]))[0] - q[0]))
+    R_at = float(np.linalg.norm(quaternion.to_matrix(_half_turn_path(axis, np.array([at]))[0])
+                                - np.eye(3)))
+    bottom.plot([at, at], [q_at, R_at], "o", color="0.3", ms=5, gid="at 2π", zorder=3)
+    # direct labels on the curves: no legend to look up
+    bottom.annotate(f"$\\Vert q(t) - q(0)\\Vert = {q_at:.0f}$\n$q = -q(0)$", (at, q_at),
+                    xytext=(0, 9), textcoords="offset points", color=quat["color"],
+                    fontsize=10, ha="center", va="bottom", gid="quaternion label")
+    bottom.annotate(f"$\\Vert R(t) - I\\Vert = {abs(R_at):.0f}$: $R = I$", (at, R_at),
+                    xytext=(22, 5), textcoords="offset points", color=mat["color"],
+                    fontsize=10, va="bottom", gid="matrix label",
+                    arrowprops={"arrowstyle": "-", "color": mat["color"], "lw": 0.8})
     for ax in (top, bottom):
         ax.set_facecolor(_FACE)
-        ax.axvline(2.0 * np.pi, color="0.45", ls="--", lw=1.0)
-        ax.axhline(0.0, color="0.8", lw=0.8, zorder=0)
-        ax.set_ylim(-1.15, 1.15)
+        ax.axvline(at, color="0.45", ls="--", lw=1.0)
         ax.grid(True, color="0.9")
+    top.axhline(0.0, color="0.8", lw=0.8, zorder=0)
+    top.set_ylim(-1.15, 1.15)
     top.set_title(r"the quaternion $q(t)$: back to itself only at $t = 4\pi$")
     top.set_ylabel("component")
-    # the legends below their panels, in rows: on a phone a legend beside a panel would take
+    # the legend below its panel, in a row: on a phone a legend beside a panel would take
     # a sixth of the width from the curves
     top.legend(loc="upper center", bbox_to_anchor=(0.5, -0.04), ncols=4, fontsize=9,
                frameon=False, handlelength=2.6, columnspacing=1.6)
-    bottom.set_title(r"its rotation matrix $R(q(t))$: back to $I$ at $t = 2\pi$")
-    bottom.set_ylabel("matrix entry")
+    bottom.set_title(r"distance from the start: the matrix is home at $2\pi$, $q$ is not")
+    bottom.set_ylabel("distance")
+    bottom.set_ylim(0.0, 3.15)
     bottom.set_xlabel(r"rotation angle $t$ about $\mathbf{k}$ (radians)")
-    _entry_legend(fig, bottom, fontsize=9, frameon=False)
     _pi_ticks(bottom, 4.0 * np.pi)
     return fig
 
@@ -235,9 +257,11 @@ def gimbal_lock(seq: str = "ZYX", first: float = 0.5, third: float = 0.2,
         at_marks = np.stack([first + marks, np.full_like(marks, beta), third + marks], axis=-1)
         marked = quaternion.to_matrix(quaternion.from_euler(seq, at_marks)).reshape(-1, 9)
         ax.plot(np.repeat(np.degrees(marks), 9), marked.ravel(), "o", color="0.3", ms=3.5)
-        ax.set_title(rf"middle angle $\beta = {np.degrees(beta):.4g}°$")
-        ax.set_xlabel(r"$\lambda$ (degrees): angles "
-                      r"$(\alpha_0 + \lambda,\ \beta,\ \gamma_0 + \lambda)$", fontsize=9)
+        # the idea of the panel, read off what it draws: one rotation, or a turning body
+        still = np.ptp(entries, axis=0).max() < 1e-9
+        ax.set_title(rf"$\beta = {np.degrees(beta):.4g}°$: "
+                     + ("one rotation" if still else "the body turns"))
+        ax.set_xlabel(r"$\lambda$ (degrees)", fontsize=9)
         ax.set_xticks(np.degrees([-trade, -0.5 * trade, 0.0, 0.5 * trade, trade]))
         ax.set_ylim(-1.1, 1.1)
         ax.grid(True, color="0.9")
