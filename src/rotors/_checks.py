@@ -110,10 +110,19 @@ def element(name: str, bad: NDArray[Any]) -> str:
     return f"{name}[{', '.join(str(int(i)) for i in index)}]"
 
 
-def require_finite(arr: _Array, name: str) -> _Array:
-    """Return ``arr``, raising ValueError if any entry is NaN or infinite."""
-    if not np.isfinite(arr).all():  # (the method: no Python-level wrapper, as np.all has)
-        raise ValueError(f"{name} contains NaN or infinity")
+def require_finite(arr: _Array, name: str, element_ndim: int = 0) -> _Array:
+    """Return ``arr``, raising ValueError if any entry is NaN or infinite.
+
+    The message names the first such element of a batch by its index, ``q contains NaN or
+    infinity (first at q[3])``, where an element is made of the last ``element_ndim`` axes (1
+    for rows of components, 2 for matrices, 0 for arrays of numbers).
+    """
+    finite = np.isfinite(arr)
+    if not finite.all():  # (the method: no Python-level wrapper, as np.all has)
+        axes = tuple(range(finite.ndim - element_ndim, finite.ndim))
+        where = element(name, ~finite.all(axis=axes))
+        at = "" if where == name else f" (first at {where})"
+        raise ValueError(f"{name} contains NaN or infinity{at}")
     return arr
 
 
@@ -131,14 +140,20 @@ def trailing(x: ArrayLike, width: int, name: str, *, check_finite: bool = True) 
     input entry into the result) pass ``check_finite=False`` and check the result instead: one
     pass over memory instead of two. They report the input's fault, if it is one, afterwards.
     """
-    if type(x) is np.ndarray and x.shape == (width,) and x.dtype == np.float64:
+    if (type(x) is np.ndarray and x.shape == (width,) and x.dtype == np.float64
+            and x.strides == (8,)):
         # The lean path of a single element: the checks below, minus the conversions.
         if not check_finite or all(map(math.isfinite, x.tolist())):
             return x
     arr = numeric(x, name)
     if arr.ndim == 0 or arr.shape[-1] != width:
         raise ValueError(f"{name} must have shape (..., {width}), got shape {arr.shape}")
-    return require_finite(arr, name) if check_finite else arr
+    if arr.strides[-1] != arr.itemsize:
+        # Components not adjacent in memory (Fortran order, a column slice): numpy's sums
+        # over the last axis (einsum) then add in another order, so a copy gives the bits
+        # of the same rows stored in C order.
+        arr = np.ascontiguousarray(arr)
+    return require_finite(arr, name, 1) if check_finite else arr
 
 
 def quaternion(q: ArrayLike, name: str = "q", *, check_finite: bool = True) -> FloatArray:
@@ -233,8 +248,8 @@ def nonzero_rows(arr: FloatArray, name: str, what: str) -> tuple[FloatArray, Int
     return _scaled(arr, largest)
 
 
-def one_scaled_row(x: object, width: int) -> list[float] | None:
-    """Return the :func:`row_scaled` mantissa of one finite, nonzero element as Python floats,
+def one_scaled_row(x: object, width: int) -> tuple[list[float], int] | None:
+    """Return :func:`row_scaled` of one finite, nonzero element, the mantissa as Python floats,
     when ``x`` is a float64 array of shape (width,) with normal scale; else None.
 
     The lean path of a single call: the same checks and the same bits as :func:`nonzero_rows`
@@ -254,9 +269,9 @@ def one_scaled_row(x: object, width: int) -> list[float] | None:
     if not -1000 < power < 1000:  # pragma: no mutate -- the general path scales alike
         return None
     if power == 0:  # largest in [0.5, 1), as for most unit quaternions: the row itself
-        return row
+        return row, 0
     scale = 2.0**-power
-    return [c * scale for c in row]
+    return [c * scale for c in row], power
 
 
 def nonzero_quaternion(q: ArrayLike, name: str = "q") -> tuple[FloatArray, IntArray]:

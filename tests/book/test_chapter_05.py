@@ -327,7 +327,10 @@ def test_two_reflections_figure_draws_the_mirrors_and_the_rotation(phi, first):
     np.testing.assert_allclose(along / np.linalg.norm(along),
                                [np.cos(first + phi), np.sin(first + phi)], atol=1e-14)
     s, x, y, z = np.round([-np.cos(phi), 0.0, 0.0, -np.sin(phi)], 3) + 0.0
-    assert ax.get_title().startswith(rf"$\mathbf{{b}}\mathbf{{a}}$ = [{s:g}, ({x:g}, {y:g}, {z:g})]")
+    assert not any(c.isdigit() for c in ax.get_title())  # the idea; the numbers in a corner
+    (readout,) = [t for t in ax.texts if t.get_gid() == "read-out"]
+    assert readout.get_text().startswith(
+        rf"$\mathbf{{b}}\mathbf{{a}}$ = [{s:g}, ({x:g}, {y:g}, {z:g})]")
 
 
 @pytest.mark.parametrize("phi, v, axis", [(np.radians(40.0), (0.6, 0.0, 0.8), (0.0, 0.0, 1.0)),
@@ -360,7 +363,6 @@ def test_figures_refuse_degenerate_vectors():
         plotting.two_reflections(0.5, (0.0, 0.0, 1.0))
 
 
-def test_figures_have_an_opaque_light_face_for_dark_pages():
+def test_figures_have_a_transparent_face_for_either_page():
     for fig in (plotting.two_reflections(), plotting.two_planes()):
-        r, g, b, alpha = fig.get_facecolor()
-        assert alpha == 1.0 and min(r, g, b) > 0.9
+        assert fig.get_facecolor()[3] == 0.0

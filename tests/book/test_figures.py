@@ -50,15 +50,6 @@ def test_plotting_exports_only_functions_that_return_a_figure(name):
 
 
 @pytest.mark.parametrize("name", FIGURES)
-def test_figures_have_an_opaque_light_face_for_the_dark_theme(name):
-    fig = FIGURES[name]()
-    assert isinstance(fig, Figure)
-    for rgba in (fig.get_facecolor(), fig.axes[0].get_facecolor()):
-        assert rgba[3] == 1.0, "a transparent face would put dark text on the dark page"
-        assert min(rgba[:3]) > 0.9
-
-
-@pytest.mark.parametrize("name", FIGURES)
 def test_labels_stay_inside_the_axes_and_do_not_overlap(name):
     fig = FIGURES[name]()
     ax = fig.axes[0]
@@ -247,8 +238,8 @@ def _every_figure():
 
 
 EVERY_FIGURE = _every_figure()
-PHONE_COLUMN_PX = 358  # the text column of a 390 px wide phone
-SMALLEST_TEXT_PX = 6.5  # the smallest text a figure may show there, in CSS pixels
+PHONE_COLUMN_PX = 340  # the width of a figure on a 390 px wide phone (as _style measured it)
+SMALLEST_TEXT_PX = 9.0  # the smallest text a figure may show there, in CSS pixels
 
 
 def relative_luminance(color) -> float:
@@ -267,16 +258,16 @@ def test_every_plotting_function_is_checked_here():
     assert sorted(EVERY_FIGURE) == sorted(plotting.__all__)
 
 
-@pytest.mark.parametrize("name", [
-    pytest.param(n, marks=pytest.mark.xfail(reason="error_axes (ch. 9) is 7.2 in wide: its "
-                                                   "smallest text is 6.2 px on a phone", strict=True))
-    if n == "error_axes" else n for n in sorted(EVERY_FIGURE)])
+@pytest.mark.parametrize("name", sorted(EVERY_FIGURE))
 def test_figure_text_is_legible_on_a_phone(name):
-    """The book shows a figure at the column's width: on a phone (358 px) its smallest text,
-    scaled down with it, must stay at least 7 px high."""
+    """The book shows a figure at the column's width: on a phone (340 px) its smallest text,
+    scaled down with it, must stay at least 9 px high (the browser test measures the same on
+    the built pages)."""
     fig = EVERY_FIGURE[name]()
     FigureCanvasAgg(fig).draw()
-    natural_px = fig.get_figwidth() * 96.0  # the SVG's width at 96 CSS px per inch
+    # the SVG's width at 96 CSS px per inch, as saved: cropped to what it draws, 0.1 in round it
+    shown = max(fig.get_figwidth(), fig.get_tightbbox(fig.canvas.get_renderer()).width + 0.2)
+    natural_px = shown * 96.0
     scale = min(1.0, PHONE_COLUMN_PX / natural_px)
     from matplotlib.text import Text
     hidden = {id(label) for ax in fig.axes if not ax.axison  # tick labels of an axes turned off
@@ -289,30 +280,41 @@ def test_figure_text_is_legible_on_a_phone(name):
 
 
 @pytest.mark.parametrize("name", sorted(EVERY_FIGURE))
-def test_figure_lines_contrast_with_the_face_on_both_themes(name):
-    """Figures keep an opaque light face in the dark theme too, so every drawn line is seen
-    against that face, never against the page: the face must be opaque, and every line that
-    stands for data (a legend entry or a gid) must stand out from it."""
+def test_figures_are_drawn_on_a_transparent_face_in_ink_for_both_pages(name):
+    """Every figure sits on the page itself, light or dark (no pale slab in the dark theme):
+    its face and its panels' faces are transparent, every text is grey or a colour of the
+    vocabulary, and every line that stands for data (a legend entry or a gid) keeps a contrast
+    of at least 2.4:1 against the white page and against the dark one."""
+    from rotors.book import _style
+
     fig = EVERY_FIGURE[name]()
-    assert to_rgba(fig.get_facecolor())[3] == 1.0
+    assert to_rgba(fig.get_facecolor())[3] == 0.0
+    pages = ("white", _style.DARK_PAGE)
     faint = []
     for ax in fig.axes:
-        face = ax.get_facecolor()
-        assert face[3] == 1.0 or not ax.patch.get_visible() or to_rgba(fig.get_facecolor()) == face
+        assert to_rgba(ax.get_facecolor())[3] == 0.0 or not ax.patch.get_visible()
         for ln in ax.get_lines():
             if ln.get_label().startswith("_") and not ln.get_gid():
                 continue  # guides: grids, zero lines, marks
             if ln.get_zorder() <= 0:
                 continue  # drawn beneath the data on purpose (pale guides)
-            ratio = contrast(ln.get_color(), face if face[3] == 1.0 else fig.get_facecolor())
-            if ratio < 2.4:
-                faint.append((ln.get_label(), ln.get_gid(), ln.get_color(), round(ratio, 2)))
+            for page in pages:
+                ratio = contrast(ln.get_color(), page)
+                if ratio < 2.4:
+                    faint.append((ln.get_label(), ln.get_gid(), ln.get_color(), page,
+                                  round(ratio, 2)))
+    from matplotlib.text import Text
+    for text in fig.findobj(Text):
+        if text.get_visible() and text.get_text().strip():
+            for page in pages:
+                if contrast(text.get_color(), page) < 2.4:
+                    faint.append((text.get_text()[:20], text.get_color(), page))
     assert faint == []
 
 
-@pytest.mark.parametrize("name", ["double_cover", "gimbal_lock"])
+@pytest.mark.parametrize("name", ["gimbal_lock"])
 def test_the_nine_matrix_entries_differ_in_hue_or_in_lightness_and_dash(name):
-    """Figures 6.1 and 7.2: nine curves in a panel; the row of an entry is its hue, the column
+    """Figure 7.2: nine curves in a panel; the row of an entry is its hue, the column
     its lightness and dash, each colour at least 3:1 against the face."""
     import colorsys
 
@@ -320,8 +322,11 @@ def test_the_nine_matrix_entries_differ_in_hue_or_in_lightness_and_dash(name):
     ax = fig.axes[-1]
     entries = {ln.get_label(): ln for ln in ax.get_lines() if ln.get_label().startswith("$R_")}
     assert len(entries) == 9
+    from rotors.book import _style
+
     for label, ln in entries.items():
-        assert contrast(ln.get_color(), ax.get_facecolor()) >= 3.0, label
+        for page in ("white", _style.DARK_PAGE):  # the figure's face is transparent
+            assert contrast(ln.get_color(), page) >= 3.0, label
     for a, la in entries.items():
         for b, lb in entries.items():
             if a >= b:
@@ -340,3 +345,94 @@ def test_the_nine_matrix_entries_differ_in_hue_or_in_lightness_and_dash(name):
     texts = [t.get_text() for t in legend.get_texts()]
     assert texts[:3] == ["$R_{11}$", "$R_{21}$", "$R_{31}$"]  # filled column by column
     assert legend._ncols == 3
+
+
+# --- figure 6.1: the double cover, as two distances -----------------------------------------------
+
+
+def test_double_cover_shows_the_matrix_home_while_q_is_at_minus_q0():
+    """The bottom panel: |q(t) - q(0)| and |R(t) - I| against t; at 2 pi the first is 2 (q is
+    -q(0)) and the second 0, at 4 pi both are 0; the two curves are labelled on the panel."""
+    from rotors import quaternion as qt
+
+    fig = plotting.double_cover((2.0, 3.0, 6.0))
+    bottom = fig.axes[1]
+    t, q_far = line(bottom, "quaternion distance").get_data()
+    t2, R_far = line(bottom, "matrix distance").get_data()
+    np.testing.assert_array_equal(t, t2)
+    k = np.array([2.0, 3.0, 6.0]) / 7.0
+    q = np.concatenate([np.cos(t / 2)[:, None], k * np.sin(t / 2)[:, None]], axis=1)
+    np.testing.assert_allclose(q_far, np.linalg.norm(q - q[0], axis=1), atol=1e-15)
+    np.testing.assert_allclose(R_far, np.linalg.norm(qt.to_matrix(q) - np.eye(3), axis=(1, 2)),
+                               atol=1e-14)
+    np.testing.assert_allclose(q_far, 2 * np.abs(np.sin(t / 4)), atol=1e-14)
+    np.testing.assert_allclose(R_far, 2 * np.sqrt(2) * np.abs(np.sin(t / 2)), atol=1e-14)
+    at = np.argmin(np.abs(t - 2 * np.pi))
+    assert abs(q_far[at] - 2.0) < 1e-12 and R_far[at] < 1e-12
+    assert q_far[-1] < 1e-12 and R_far[-1] < 1e-12
+    dots = line(bottom, "at 2π")
+    np.testing.assert_allclose(dots.get_xdata(), [2 * np.pi] * 2)
+    np.testing.assert_allclose(dots.get_ydata(), [2.0, 0.0], atol=1e-12)
+    # two curves, told apart by colour and line style, each labelled where it makes the point
+    assert line(bottom, "quaternion distance").get_linestyle() != line(
+        bottom, "matrix distance").get_linestyle()
+    texts = [t for t in bottom.texts if t.get_gid() in ("quaternion label", "matrix label")]
+    assert len(texts) == 2 and "q = -q(0)" in texts[0].get_text()
+    assert "R = I" in texts[1].get_text()
+    a, b = extents(fig, texts)
+    assert not a.overlaps(b)
+    assert bottom.get_ylim()[0] == 0.0
+    assert len(bottom.get_lines()) < 6, "no longer nine overlapping entries"
+
+
+# --- figure 9.2: the small-angle form's two errors and their leading terms ------------------------
+
+
+def test_small_angle_error_draws_four_curves_that_are_seen_apart():
+    """Measured errors as hollow markers, leading terms as lines of two dashes, labelled at
+    their ends; the lower panel divides each error by its leading term."""
+    theta = np.logspace(-4, 0, 33)
+    fig = plotting.small_angle_error(theta)
+    top, bottom = fig.axes
+    distance, angle = line(top, "quaternion distance"), line(top, "rotation angle error")
+    square, cube = line(top, r"guide $\theta^2/8$"), line(top, r"guide $\theta^3/12$")
+    np.testing.assert_allclose(square.get_ydata(), theta**2 / 8)
+    np.testing.assert_allclose(cube.get_ydata(), theta**3 / 12)
+    for measured in (distance, angle):
+        assert measured.get_linestyle() == "None" and measured.get_markerfacecolor() == "none"
+    assert square.get_linestyle() != cube.get_linestyle()
+    assert distance.get_marker() != angle.get_marker()
+    # the ratios: 1 for small angles, the angle's falls away near 1 rad
+    ratio_q = line(bottom, "quaternion distance ratio").get_ydata()
+    ratio_a = line(bottom, "rotation angle error ratio").get_ydata()
+    np.testing.assert_allclose(ratio_q, distance.get_ydata() / (theta**2 / 8))
+    np.testing.assert_allclose([ratio_q[:10], ratio_a[:10]], 1.0, atol=1e-6)
+    assert ratio_a[-1] < 0.9 < ratio_q[-1]
+    guide_labels = [t for t in top.texts if t.get_gid() == "guide label"]
+    assert [t.get_text() for t in guide_labels] == [r"$\theta^2/8$", r"$\theta^3/12$"]
+    a, b = extents(fig, guide_labels)
+    assert not a.overlaps(b)
+
+
+# --- figure 8.2: angular speed along the interpolations --------------------------------------------
+
+
+def test_interpolation_speed_axis_starts_at_zero_and_shows_every_curve():
+    fig = EVERY_FIGURE["interpolation_speed"]()
+    ax = fig.axes[0]
+    bottom, top = ax.get_ylim()
+    assert bottom == 0.0, "a truncated speed axis exaggerates the differences"
+    assert all(0.0 < ln.get_ydata().max() < top for ln in ax.get_lines())
+
+
+@pytest.mark.parametrize("name", sorted(EVERY_FIGURE))
+def test_titles_state_an_idea_not_a_read_out(name):
+    """A title says what the picture shows; measured numbers (decimals, exponents) belong to
+    the caption, printed by the cell, or to a note on the picture."""
+    import re
+
+    fig = EVERY_FIGURE[name]()
+    titles = [ax.get_title(loc) for ax in fig.axes for loc in ("left", "center", "right")]
+    titles += [fig._suptitle.get_text()] if fig._suptitle is not None else []
+    read_outs = [t for t in titles if re.search(r"\d\.\d|\d[eE][-+]?\d|err", t)]
+    assert read_outs == []

@@ -114,7 +114,7 @@ def test_scalar_last_never_modifies_its_input():
 def test_scalar_last_refuses_bad_input(call):
     with pytest.raises(ValueError, match=r"^q must have shape \(\.\.\., 4\), got shape \(3,\)$"):
         call([1.0, 0.0, 0.0])
-    with pytest.raises(ValueError, match="^q contains NaN or infinity$"):
+    with pytest.raises(ValueError, match=r"^q contains NaN or infinity( \(first at .+\))?$"):
         call([1.0, np.nan, 0.0, 0.0])
 
 
@@ -146,3 +146,22 @@ def test_same_rotation_up_to_sign_broadcasts_and_refuses_bad_input():
     for bad in (-1e-3, np.nan, [1e-3, 1e-3]):
         with pytest.raises(ValueError, match="^atol "):
             qt.same_rotation(q, q, atol=bad)
+
+
+@pytest.mark.parametrize("rng", ["x" * 100_000, -1, 1.5, [1.5]])
+def test_a_bad_rng_is_a_short_value_error_that_names_it(rng):
+    # numpy's TypeError once escaped, repeating the whole input (100,000 characters here).
+    with pytest.raises(ValueError, match="^rng must be a numpy.random.Generator") as caught:
+        qt.random(3, rng=rng)
+    assert len(str(caught.value)) < 200
+
+
+def test_same_rotation_takes_its_tolerance_in_degrees():
+    # As scipy's Rotation.approx_equal(other, atol, degrees=True).
+    q = qt.from_axis_angle([0.0, 0.0, 1.0], [0.5, 0.6])
+    assert qt.same_rotation(q, qt.identity(), atol=34.0, degrees=True).tolist() == [True, False]
+    np.testing.assert_array_equal(
+        qt.same_rotation(q, qt.identity(), atol=34.0, degrees=True),
+        Rotation.from_quat(q, scalar_first=True).approx_equal(Rotation.identity(), 34.0, True))
+    with pytest.raises(ValueError, match=r"^atol must be one number >= 0 \(degrees\)"):
+        qt.same_rotation(q, q, atol=-1.0, degrees=True)

@@ -193,9 +193,9 @@ def message(text: str) -> str:
         (lambda: _checks.numeric("abc", "alpha"), "alpha must be real numbers, got 'abc'"),
         (lambda: _checks.numeric(1j, "alpha"), "alpha must be real numbers, got 1j"),
         (lambda: _checks.numeric("abc", "alpha", dtype=np.complex128), "alpha must be numbers, got 'abc'"),
-        (lambda: _checks.finite([1.0, np.nan], "beta"), "beta contains NaN or infinity"),
+        (lambda: _checks.finite([1.0, np.nan], "beta"), "beta contains NaN or infinity (first at beta[1])"),
         (lambda: _checks.finite("x", "beta"), "beta must be real numbers, got 'x'"),
-        (lambda: _checks.finite([np.inf], "beta", dtype=np.complex128), "beta contains NaN or infinity"),
+        (lambda: _checks.finite([np.inf], "beta", dtype=np.complex128), "beta contains NaN or infinity (first at beta[0])"),
         (lambda: _checks.trailing([1.0, 2.0], 3, "gamma"), "gamma must have shape (..., 3), got shape (2,)"),
         (lambda: _checks.trailing(2.0, 3, "gamma"), "gamma must have shape (..., 3), got shape ()"),
         (lambda: _checks.trailing([1.0, 2.0, np.nan], 3, "gamma"), "gamma contains NaN or infinity"),
@@ -440,3 +440,61 @@ def test_a_zero_axis_in_a_batch_is_named_by_its_index(call, where):
 def test_a_zero_complex_number_is_named_by_its_index():
     with pytest.raises(ValueError, match=r"^z\[2\] is 0, which has no orientation angle$"):
         planar.angle([1.0, 1j, 0.0, -1.0])
+
+
+def _layouts(a: np.ndarray) -> list[np.ndarray]:
+    """The same values as ``a`` in other memory layouts: Fortran order, and with the
+    components of each row apart in memory (a slice of every other column)."""
+    spread = np.zeros(a.shape[:-1] + (2 * a.shape[-1],))
+    spread[..., ::2] = a
+    return [np.asfortranarray(a), spread[..., ::2]]
+
+
+LAYOUT_CALLS = [
+    ("norm", qt.norm, 4), ("normalize", qt.normalize, 4), ("inverse", qt.inverse, 4),
+    ("to_axis_angle", qt.to_axis_angle, 4), ("to_rotvec", qt.to_rotvec, 4),
+    ("from_rotvec", qt.from_rotvec, 3), ("from_two_vectors", lambda a: qt.from_two_vectors(a, a[::-1]), 3),
+    ("decompose", lambda v: rodrigues.decompose(v, v[::-1]), 3),
+    ("rodrigues.rotate", lambda v: rodrigues.rotate(v, v[::-1], 0.7), 3),
+    ("angle_between", lambda q: qt.angle_between(q, q[::-1]), 4),
+    ("to_euler", lambda q: qt.to_euler(q, "ZYX"), 4), ("slerp", lambda q: qt.slerp(q, q[::-1], 0.3), 4),
+]
+
+
+@pytest.mark.parametrize("name, call, width", LAYOUT_CALLS, ids=[c[0] for c in LAYOUT_CALLS])
+def test_every_memory_layout_gives_the_bits_of_c_order(name, call, width):
+    # numpy's sum over the last axis (einsum) adds in another order when the components of a
+    # row are not adjacent: Fortran-order input once gave results 1-2 ulp away from the same
+    # rows in C order, and a strided single element differed likewise.
+    rng = np.random.default_rng(11)
+    for shape in [(7, width), (width,)]:
+        for _ in range(50):
+            a = rng.normal(size=shape)
+            expected = call(a)
+            for other in _layouts(a):
+                got = call(other)
+                for x, y in zip(got if isinstance(got, tuple) else (got,),
+                                expected if isinstance(expected, tuple) else (expected,)):
+                    np.testing.assert_array_equal(x, y, err_msg=f"{name}, shape {shape}")
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda bad: qt.mul(bad(4, (5,), 3), np.ones(4)), r"p contains NaN or infinity \(first at p\[3\]\)"),
+    (lambda bad: qt.rotate(np.array([1.0, 0, 0, 0]), bad(3, (5,), 2)),
+     r"v contains NaN or infinity \(first at v\[2\]\)"),
+    (lambda bad: qt.rotate(bad(4, (2, 3), 4), np.ones(3)), r"q contains NaN or infinity \(first at q\[1, 1\]\)"),
+    (lambda bad: qt.from_matrix(np.where(bad(9, (4,), 2).reshape(4, 3, 3) == 1.0, np.eye(3), np.nan)),
+     r"R contains NaN or infinity \(first at R\[2\]\)"),
+    (lambda bad: qt.from_mrp(0.1 * bad(3, (2, 5), 7)), r"p contains NaN or infinity \(first at p\[1, 2\]\)"),
+    (lambda bad: qt.slerp(np.array([1.0, 0, 0, 0]), np.array([0.0, 1, 0, 0]), bad(1, (6,), 4)[:, 0]),
+     r"t contains NaN or infinity \(first at t\[4\]\)"),
+    (lambda bad: qt.to_euler(bad(4, (6,), 5), "xyz"), r"q contains NaN or infinity \(first at q\[5\]\)"),
+])
+def test_a_nan_in_a_batch_is_named_by_its_index(call, message):
+    def bad(width, shape, flat):
+        """Ones of shape shape + (width,), with a NaN in element number ``flat`` (C order)."""
+        arr = np.ones(shape + (width,))
+        arr.reshape(-1, width)[flat, -1] = np.nan
+        return arr
+    with pytest.raises(ValueError, match=f"^{message}$"):
+        call(bad)

@@ -83,11 +83,11 @@ def test_mean_batches():
     ([1.0, 0.0, 0.0, 0.0], None, r"^q must have shape \(\.\.\., n, 4\) with n >= 1"),
     (np.zeros((0, 4)), None, r"^q must have shape \(\.\.\., n, 4\) with n >= 1"),
     ([[1.0, 0, 0, 0], [0.0, 0, 0, 0]], None, r"^q\[1\] is the zero quaternion"),
-    ([[1.0, 0, 0, np.nan]], None, r"^q contains NaN or infinity$"),
+    ([[1.0, 0, 0, np.nan]], None, r"^q contains NaN or infinity( \(first at .+\))?$"),
     ([[1.0, 0, 0, 0]] * 2, [1.0, -1.0], r"^weights must not be negative$"),
     ([[1.0, 0, 0, 0]] * 2, [0.0, 0.0], r"^weights must not all be zero$"),
     ([[1.0, 0, 0, 0]] * 2, [1.0, 1.0, 1.0], r"^weights must have the shape \(2,\)"),
-    ([[1.0, 0, 0, 0]] * 2, [1.0, np.inf], r"^weights contains NaN or infinity$"),
+    ([[1.0, 0, 0, 0]] * 2, [1.0, np.inf], r"^weights contains NaN or infinity( \(first at .+\))?$"),
 ])
 def test_mean_refuses_bad_input(q, weights, message):
     with pytest.raises(ValueError, match=message):
@@ -164,7 +164,7 @@ def test_from_two_vectors_broadcasts_and_refuses_bad_input():
         qt.from_two_vectors([1.0, 0.0], [1.0, 0.0, 0.0])
     with pytest.raises(ValueError, match=r"^the leading shapes of a and b do not broadcast"):
         qt.from_two_vectors(np.ones((2, 3)), np.ones((3, 3)))
-    with pytest.raises(ValueError, match=r"^b contains NaN or infinity$"):
+    with pytest.raises(ValueError, match=r"^b contains NaN or infinity( \(first at .+\))?$"):
         qt.from_two_vectors([1.0, 0.0, 0.0], [np.inf, 0.0, 0.0])
 
 
@@ -238,8 +238,35 @@ def test_fitting_never_modifies_inputs():
     (np.eye(3), np.eye(3), [1.0, -1.0, 1.0], r"^weights must not be negative$"),
     (np.eye(3), np.eye(3), [0.0, 0.0, 0.0], r"^weights must not all be zero$"),
     ([[0.0, 0.0, 0.0]], [[1.0, 0.0, 0.0]], None, r"^a is the zero vector"),
-    (np.eye(3), np.eye(3) * np.nan, None, r"^b contains NaN or infinity$"),
+    (np.eye(3), np.eye(3) * np.nan, None, r"^b contains NaN or infinity( \(first at .+\))?$"),
 ])
 def test_align_vectors_refuses_bad_input(a, b, weights, message):
     with pytest.raises(ValueError, match=message):
         qt.align_vectors(a, b, weights)
+
+
+@pytest.mark.parametrize("scale", [1e-320, 1e-300, 1e300, 4e307])
+def test_mean_does_not_depend_on_the_scale_of_the_weights(scale):
+    # Weights near 1e308 once overflowed M to inf, and the mean came out as [0, 0, 0, 1].
+    q = qt.from_axis_angle([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]], [0.2, 0.4, 0.3])
+    weights = np.array([1.0, 2.0, 4.0])  # (powers of two: exact at every scale above)
+    expected = qt.mean(q, weights=weights)
+    np.testing.assert_allclose(qt.mean(q, weights=weights * scale), expected, rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize("scale_a, scale_b", [(1e-200, 1e-200), (1e300, 1e300), (1e-300, 1e300),
+                                              (1.0, 1e-250)])
+def test_align_vectors_does_not_depend_on_the_scale_of_the_vectors(scale_a, scale_b):
+    # Vectors near 1e300 once overflowed B ("Eigenvalues did not converge"); near 1e-200 it
+    # underflowed to zero and any rotation came back.
+    q = qt.from_axis_angle([1.0, 2.0, 2.0], 2.5)
+    a = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 1.0, 0.0]])
+    b = qt.rotate(q, a)
+    expected = qt.align_vectors(a, b)
+    got = qt.align_vectors(a * scale_a, b * scale_b)
+    assert qt.same_rotation(got, q)
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-14)
+    batch = qt.align_vectors(np.stack([a * scale_a, a]), np.stack([b * scale_b, b]))
+    np.testing.assert_allclose(batch, [expected, expected], rtol=0, atol=1e-14)
+    got_w = qt.align_vectors(a, b, weights=np.full(4, scale_a))
+    np.testing.assert_allclose(got_w, expected, rtol=0, atol=1e-14)

@@ -305,7 +305,7 @@ CHORD_ZERO = (r"^lerp\(q0, q1, t\)(\[1\])? is the zero quaternion \(the chord pa
     [
         (([1.0, 0.0, 0.0], ONE, 0.5), r"^q0 must have shape \(\.\.\., 4\), got shape \(3,\)$"),
         ((ONE, [[1.0, 0.0]], 0.5), r"^q1 must have shape \(\.\.\., 4\), got shape \(1, 2\)$"),
-        ((ONE, ONE, [0.0, np.nan]), r"^t contains NaN or infinity$"),
+        ((ONE, ONE, [0.0, np.nan]), r"^t contains NaN or infinity( \(first at .+\))?$"),
         ((np.ones((2, 4)), np.ones((3, 4)), 0.5),
          r"^the leading shapes of q0, q1 and t do not broadcast: \(2,\), \(3,\), \(\)$"),
     ],
@@ -357,7 +357,7 @@ def test_log_has_no_negative_zero():
         (([0.0, 0.0, 0.0, 0.0], ONE, 0.5), r"^q0 is the zero quaternion, which is not invertible and is no rotation$"),
         ((ONE, [0.0, 0.0, 0.0, 0.0], 0.5), r"^q1 is the zero quaternion, which is not invertible and is no rotation$"),
         (([1.0, 0.0, 0.0], ONE, 0.5), r"^q0 must have shape \(\.\.\., 4\), got shape \(3,\)$"),
-        ((ONE, ONE, [0.0, np.nan]), r"^t contains NaN or infinity$"),
+        ((ONE, ONE, [0.0, np.nan]), r"^t contains NaN or infinity( \(first at .+\))?$"),
         ((ONE, ONE, "x"), r"^t must be real numbers, got 'x'$"),
         ((np.ones((2, 4)), np.ones((3, 4)), 0.5),
          r"^the leading shapes of q0 and q1 do not broadcast: \(2,\), \(3,\)$"),
@@ -553,3 +553,47 @@ def test_one_call_of_slerp_refuses_what_a_batch_refuses(q0, q1, t, message):
         qt.slerp(q0, q1, t)
     with pytest.raises(ValueError, match=message.replace("q0 is", r"q0\[0\] is")):
         qt.slerp(q0[None], q1[None], np.array([t]))
+
+
+def test_angle_between_of_quaternions_of_very_different_lengths_gives_no_warning():
+    # A subnormal p and a unit q once overflowed 2**(exponent difference): a RuntimeWarning
+    # (an error under the tests' filter) although the angle itself is well defined.
+    # (small integer components: exact at every scale below, subnormal ones included)
+    p, q = np.array([1.0, 2.0, 2.0, 4.0]), np.array([3.0, 0.0, 1.0, 5.0])
+    expected = qt.angle_between(p, q)
+    for scale_p, scale_q in [(2.0**-1060, 1.0), (1.0, 2.0**-1060), (2.0**1000, 2.0**-1000),
+                             (2.0**-1000, 2.0**1000)]:
+        single = qt.angle_between(p * scale_p, q * scale_q)
+        batch = qt.angle_between(np.stack([p * scale_p, p]), np.stack([q * scale_q, q]))
+        assert single == expected
+        np.testing.assert_array_equal(batch, [expected, expected])
+
+
+def test_angle_between_gives_degrees():
+    rng = np.random.default_rng(8)
+    p, q = rng.normal(size=(5, 4)), rng.normal(size=(5, 4))
+    np.testing.assert_array_equal(qt.angle_between(p, q, degrees=True),
+                                  np.rad2deg(qt.angle_between(p, q)))
+    assert qt.angle_between(p[0], q[0], degrees=True) == np.rad2deg(qt.angle_between(p[0], q[0]))
+    assert qt.angle_between(ONE, [0.0, 0.0, 0.0, -2.0], degrees=True) == 180.0
+
+
+@pytest.mark.parametrize("t", [1.7e308, -1.7e308])
+def test_slerp_refuses_a_t_so_large_that_t_omega_overflows(t):
+    # sin(t * Omega) of an infinite t * Omega once returned NaN quaternions silently.
+    p, q = np.array([0.5, 0.1, -0.2, 0.3]), np.array([1.0, 2.0, 3.0, 4.0])
+    for q0, q1 in [(p, q), (np.stack([p, p]), q), (p.tolist(), q.tolist())]:
+        with pytest.raises(ValueError, match=r"^slerp\(q0, q1, t\) is not finite: t \* Omega"):
+            qt.slerp(q0, q1, t)
+    qt.slerp(p, q, 1e300)  # t * Omega finite: an extrapolation, not an error
+
+
+@pytest.mark.parametrize("f", [qt.lerp, qt.nlerp])
+def test_a_chord_beyond_float64_is_refused_without_a_warning(f):
+    # A huge t once gave an overflow RuntimeWarning and inf (lerp) or NaN (nlerp).
+    p, q = [0.5, 0.1, -0.2, 0.3], [1.0, 2.0, 3.0, 4.0]
+    for t in (1.7e308, -1.7e308, [0.5, 1.7e308]):
+        with pytest.raises(ValueError, match=r"^lerp\(q0, q1, t\) overflows float64$"):
+            f(p, q, t)
+    with pytest.raises(ValueError, match="overflows float64"):
+        f([1e308, 0, 0, 0], [-1e308, 0, 0, 0], 2.0)

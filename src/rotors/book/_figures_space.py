@@ -18,7 +18,7 @@ from . import _style
 __all__ = ["space_split", "hamilton_cycle"]
 
 #: A light face colour of its own keeps the text readable on a dark page.
-_FACE = "white"
+_FACE = "none"  # transparent: the figure sits on the page, light or dark (plotting.py)
 _GREY = "0.45"
 #: Where the names of the x, y and z units sit, relative to the arrow tips.
 _CYCLE_OFFSETS = np.array([[0.2, -0.05, -0.1], [0.0, 0.3, -0.1], [0.0, 0.32, 0.02]])
@@ -147,7 +147,7 @@ def space_split(v: ArrayLike = (1.0, 0.3, 1.5), axis: ArrayLike = (0.0, 0.0, 1.0
     ax.set_zlabel("z")
     ax.view_init(elev=32.0, azim=-62.0)
     ax.legend(loc="upper left", fontsize=9, framealpha=0.9)
-    ax.set_title(f"Turning v by θ = {np.degrees(angle):.4g}° about k")
+    ax.set_title("The part along the axis stays, the part across it turns")
     return fig
 
 

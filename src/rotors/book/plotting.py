@@ -9,6 +9,8 @@ the measurements of chapter 10 in :mod:`rotors.book.compare`.
 
 from __future__ import annotations
 
+from . import _style
+
 from ._figures_choosing import drift_figure, readback_figure
 from ._figures_plane import rotor_product, unit_circle, wrapped_angle
 from ._figures_matrix import double_cover, gimbal_lock, matrix_to_quaternion_error
@@ -39,3 +41,9 @@ __all__ = ["unit_circle", "rotor_product", "wrapped_angle",
            "cover_picture", "first_order_spiral", "perpendicular_turn", "pure_products",
            "matrix_columns", "exponential_series",
            "constant_rate_trails"]
+
+# Every figure is drawn for the light and the dark page at once: a transparent face and grey
+# ink that reads on both (rotors.book._style.for_both_pages), like the animations.
+for _name in __all__:
+    globals()[_name] = _style.for_both_pages(globals()[_name])
+del _name

@@ -212,8 +212,9 @@ def _chord(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> FloatArray:
     b = _checks.quaternion(q1, "q1")
     tt = _checks.finite(t, "t")
     shape = _checks.batch_shape(a.shape[:-1], b.shape[:-1], tt.shape, names="q0, q1 and t")
-    out = (1.0 - tt)[..., None] * a + tt[..., None] * b
-    return np.broadcast_to(out, shape + (4,)) + 0.0
+    with np.errstate(over="ignore", invalid="ignore"):  # a huge t or huge ends: reported below
+        out = (1.0 - tt)[..., None] * a + tt[..., None] * b
+    return _checks.finite_result(np.broadcast_to(out, shape + (4,)) + 0.0, "lerp(q0, q1, t)")
 
 
 def lerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> FloatArray:
@@ -241,7 +242,7 @@ def lerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> FloatArray:
     ------
     ValueError
         On NaN or inf in any argument, a trailing axis not of length 4, shapes that do not
-        broadcast, or input that is not real numbers.
+        broadcast, or input that is not real numbers; if the chord is beyond float64.
 
     Examples
     --------
@@ -332,13 +333,17 @@ def slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> FloatArray:
     ------
     ValueError
         If ``q0`` or ``q1`` is the zero quaternion; on NaN or inf in any argument, a trailing
-        axis not of length 4, shapes that do not broadcast, or input that is not real numbers.
+        axis not of length 4, shapes that do not broadcast, or input that is not real numbers;
+        if :math:`t\,\Omega` overflows float64 (:math:`|t|` near 1e308).
 
     Notes
     -----
     Accuracy: within 4 ulp (normwise) of the exact slerp of the normalised ends, for end
     points from nearly equal (:math:`\Omega = 10^{-15}`) to nearly opposite, and
-    :math:`t \in [0, 1]`; tested against mpmath at 50 digits.
+    :math:`t \in [0, 1]`; tested against mpmath at 50 digits. Outside :math:`[0, 1]` the
+    coefficients :math:`1 - t` and :math:`t` carry an absolute error of about
+    :math:`|t|\,\varepsilon`, so an extrapolation far beyond the ends (:math:`|t|` near
+    :math:`10^{16}`) is not a unit quaternion.
 
     Examples
     --------
@@ -369,15 +374,25 @@ def _slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike, *, short: bool) -> FloatA
     formula = _SLERP_SHORT if short else _SLERP_ALONG
     one_a, one_b = _checks.one_scaled_row(q0, 4), _checks.one_scaled_row(q1, 4)
     if one_a and one_b and isinstance(t, float) and math.isfinite(t):  # one element: lean
-        return _blocks.one(formula, 4, [*one_a, *one_b, float(t)])[0]
+        out, finite = _blocks.one(formula, 4, [*one_a[0], *one_b[0], float(t)])
+        return out if finite else _beyond_float64(out)
     a, _ = _checks.nonzero_quaternion(q0, "q0")  # rows scaled by powers of two, normalised
     b, _ = _checks.nonzero_quaternion(q1, "q1")  # by the formula
     tt = _checks.finite(t, "t")
     ends = _checks.batch_shape(a.shape[:-1], b.shape[:-1], names="q0 and q1")
     _checks.batch_shape(ends, tt.shape, names="q0, q1 and t")
     shape, rows = _blocks.broadcast_rows((a, b, tt[..., None]), "q0, q1 and t")
-    out, _ = _blocks.apply(formula, 4, rows)
-    return out.reshape(shape + (4,))
+    out, finite = _blocks.apply(formula, 4, rows)
+    return (out if finite else _beyond_float64(out)).reshape(shape + (4,))
+
+
+def _beyond_float64(out: FloatArray) -> FloatArray:
+    r"""Return slerp's ``out`` if every entry is finite, else raise: only a ``t`` so large that
+    :math:`t\,\Omega` overflows (:math:`|t|` near 1e308) makes the formula NaN."""
+    if not np.isfinite(out).all():
+        raise ValueError("slerp(q0, q1, t) is not finite: t * Omega (Omega the angle between "
+                         "the ends) overflows float64")
+    return out
 
 
 def _slerp_formula(short: bool) -> _blocks.Formula:
@@ -415,7 +430,7 @@ def _slerp_formula(short: bool) -> _blocks.Formula:
 _SLERP_SHORT, _SLERP_ALONG = _slerp_formula(True), _slerp_formula(False)
 
 
-def angle_between(p: ArrayLike, q: ArrayLike) -> FloatArray:
+def angle_between(p: ArrayLike, q: ArrayLike, degrees: bool = False) -> FloatArray:
     r"""Return the angle in :math:`[0, \pi]` of the rotation that takes rotation ``p`` to rotation
     ``q``.
 
@@ -438,6 +453,8 @@ def angle_between(p: ArrayLike, q: ArrayLike) -> FloatArray:
     ----------
     p, q : array_like, shape (..., 4), nonzero
         Leading axes broadcast element-wise.
+    degrees : bool, optional
+        Whether to return the angle in degrees, in [0, 180] (default: radians).
 
     Returns
     -------
@@ -466,20 +483,49 @@ def angle_between(p: ArrayLike, q: ArrayLike) -> FloatArray:
     1.5
     >>> float(qt.angle_between([1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, -2.0]))   # a half-turn
     3.141592653589793
+    >>> float(qt.angle_between([1.0, 0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 1.0], degrees=True))
+    90.0
     """
+    angle = _angle_between_radians(p, q)
+    return np.rad2deg(angle) if degrees else angle
+
+
+def _angle_between_radians(p: ArrayLike, q: ArrayLike) -> FloatArray:
+    """:func:`angle_between` in radians."""
+    one_p, one_q = _checks.one_scaled_row(p, 4), _checks.one_scaled_row(q, 4)
+    if one_p and one_q:  # one pair: lean checks on Python floats, the same formula and bits
+        (row_p, power_p), (row_q, power_q) = one_p, one_q
+        return _blocks.one(_angle_between, 1, [*row_p, *row_q, _shift(power_q - power_p)])[0][0]
     a, ea = _checks.nonzero_quaternion(p, "p")
     b, eb = _checks.nonzero_quaternion(q, "q")  # pragma: no mutate -- "q" is the default name
     _checks.batch_shape(a.shape[:-1], b.shape[:-1], names="p and q")
+    shift = eb - ea
+    # (the exponent clipped first: 2**shift itself overflows for a subnormal p and a unit q)
+    factor = np.where(np.abs(shift) <= 1, np.ldexp(1.0, np.clip(shift, -1, 1)), 1.0)
+    shape, rows = _blocks.broadcast_rows((a, b, factor[..., None]), "p and q")
+    return _blocks.apply(_angle_between, 1, rows)[0].reshape(shape)[()]
+
+
+def _shift(power: int) -> float:
+    """The factor that gives q the scale of p where their scales are within a factor 2."""
+    return 2.0**power if abs(power) <= 1 else 1.0
+
+
+def _angle_between(sa: Any, xa: Any, ya: Any, za: Any, sb: Any, xb: Any, yb: Any, zb: Any,
+                   factor: Any) -> tuple[Any]:
+    """The angle between the rotations of scaled rows p and q, as a formula of components (see
+    :mod:`rotors._blocks`); ``factor`` is a power of two applied to q (exact)."""
+    ops = _blocks.operations(sa)
     # One scale for both rows where their scales are within a factor 2 (unit p and q whose
     # largest components straddle a power of two), so that q - p stays exact and small.
-    shift = eb - ea
-    b = np.where((np.abs(shift) <= 1)[..., None], np.ldexp(b, shift[..., None]), b)
-    sa, xa, ya, za = np.moveaxis(a, -1, 0)
-    sb, xb, yb, zb = np.moveaxis(b, -1, 0)
-    # One order of the four products in every layout, so a batch gives the bits of a loop.
+    sb, xb, yb, zb = sb * factor, xb * factor, yb * factor, zb * factor
     dot = sa * sb + xa * xb + ya * yb + za * zb
-    # q -+ p: exact for nearly equal rotations
-    d = b - np.where((dot < 0.0)[..., None], -a, a)  # pragma: no mutate -- pi either way at p.q = 0
-    _, wx, wy, wz = _hamilton(*_conjugate(sa, xa, ya, za), *np.moveaxis(d, -1, 0))  # vec(p* d)
-    w = _checks.lengths(np.stack([wx, wy, wz], axis=-1))
-    return (2.0 * np.arctan2(w, np.abs(dot)))[()]
+    sign = ops.where(dot < 0.0, -1.0, 1.0)  # q -+ p: exact for nearly equal rotations
+    _, wx, wy, wz = _hamilton(*_conjugate(sa, xa, ya, za),
+                              sb - sign * sa, xb - sign * xa, yb - sign * ya, zb - sign * za)
+    square = wx * wx + wy * wy + wz * wz  # |vec(p* (q -+ p))|^2, by components scaled by 2**600
+    big = 2.0**600  # where it underflows (exact), so that a tiny angle keeps every bit
+    tiny = ops.sqrt((wx * big) * (wx * big) + (wy * big) * (wy * big)
+                    + (wz * big) * (wz * big)) * 2.0**-600
+    w = ops.where(square < 2.0**-1000, tiny, ops.sqrt(square))
+    return (2.0 * ops.atan2(w, abs(dot)),)
