@@ -114,14 +114,19 @@ def test_the_import_graph_has_three_blocks_with_arrows_only_into_the_library():
     assert {block(m) for m in GRAPH} == {"library", "symbolic", "book"}
 
 
+# the trampoline that mutmut writes into every module it mutates (under `make mutants` only)
+MUTATION_TOOL = ("mutmut",)
+
+
 def test_the_library_imports_numpy_and_the_standard_library_only():
     outside = {(a, b) for a, targets in GRAPH.items() if block(a) == "library" for b in targets
-               if b.split(".")[0] not in ("rotors", "numpy") and b.split(".")[0] not in sys.stdlib_module_names}
+               if b.split(".")[0] not in ("rotors", "numpy", *MUTATION_TOOL)
+               and b.split(".")[0] not in sys.stdlib_module_names}
     assert outside == set()
 
 
 def test_the_checker_needs_sympy_and_mpmath_only():
     outside = {(a, b) for a, targets in GRAPH.items() if block(a) == "symbolic" for b in targets
-               if b.split(".")[0] not in ("rotors", "numpy", "sympy", "mpmath")
+               if b.split(".")[0] not in ("rotors", "numpy", "sympy", "mpmath", *MUTATION_TOOL)
                and b.split(".")[0] not in sys.stdlib_module_names}
     assert outside == set()
