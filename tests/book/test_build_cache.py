@@ -73,8 +73,8 @@ def test_a_prose_edit_executes_nothing_and_a_package_change_executes_again(tmp_p
 
     planar = package / "rotors" / "planar.py"
     source = planar.read_text(encoding="utf-8")
-    changed = source.replace("return np.where(theta == -np.pi, np.pi, theta)[()]",
-                             "return np.where(theta == -np.pi, np.pi, theta)[()] + 1.0")
+    changed = source.replace("return (np.rad2deg(theta) if degrees else theta)[()]",
+                             "return (np.rad2deg(theta) if degrees else theta)[()] + 1.0")
     assert changed != source, "the line this test changes is no longer in planar.angle"
     planar.write_text(changed, encoding="utf-8")
     html, log = build(book, package)

@@ -54,7 +54,7 @@ def matrix_columns(q: ArrayLike) -> Figure:
     ax.set_xlabel("x", fontsize=11)
     ax.set_ylabel("y", fontsize=11)
     ax.set_zlabel("z", fontsize=11)
-    ax.tick_params(labelsize=9)
+    ax.tick_params(labelsize=10)
     for ticks in (ax.set_xticks, ax.set_yticks, ax.set_zticks):
         ticks([-1.0, 0.0, 1.0])
     ax.view_init(elev=20, azim=-55)
