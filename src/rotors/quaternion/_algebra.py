@@ -330,9 +330,10 @@ def _rotated(s: Any, x: Any, y: Any, z: Any, a: Any, b: Any, c: Any) -> tuple[An
             (p * c + d * z + t * wz) / norm2)
 
 
-#: Vectors per block of :func:`_matrix_times`: few enough that OpenBLAS runs each product on
-#: one thread (it starts threads only beyond 65536 * 4 multiply-adds, here 9 a vector), whose
-#: waiting on a busy machine costs more processor time than the product.
+#: Vectors per block of the finiteness check of :func:`_matrix_times` (the product itself is one
+#: BLAS call, which OpenBLAS runs on both cores beyond 65536 * 4 multiply-adds: in wall time on
+#: a quiet machine the bare product of 10^6 vectors took 2.4 ms; rotate, in single-threaded
+#: blocks, 6.9 ms).
 _PRODUCT_COLUMNS = 16384
 
 
@@ -340,18 +341,16 @@ def _matrix_times(matrix: FloatArray, rows: FloatArray) -> FloatArray | None:
     r"""Return :math:`R\,v^{\mathsf T}` (shape (3, n)) for the (n, 3) ``rows``, or None if not all
     finite.
 
-    One BLAS product a block of vectors, with the long axis last (twice as fast as
-    ``rows @ R.T``), each block checked by one sum while it is in cache, finite only if every
-    entry is (a NaN or an inf in ``rows`` reaches every component of its row); a sum that
-    overflows falls back to looking at the entries.
+    One BLAS product with the long axis last (twice as fast as ``rows @ R.T``), then each
+    block of columns checked by one sum, finite only if every entry is (a NaN or an inf in
+    ``rows`` reaches every component of its row); a sum that overflows falls back to looking
+    at the entries.
     """
-    product = np.empty((3, rows.shape[0]))
-    finite = True
     with np.errstate(all="ignore"):  # NaN, inf and overflow are the caller's to explain
-        for start in range(0, rows.shape[0], _PRODUCT_COLUMNS):
-            block = product[:, start:start + _PRODUCT_COLUMNS]
-            np.matmul(matrix, rows[start:start + _PRODUCT_COLUMNS].T, out=block)
-            finite = finite and math.isfinite(np.add.reduce(block, axis=None))
+        product = matrix @ rows.T  # one BLAS call: both cores for a long batch
+        finite = all(math.isfinite(np.add.reduce(product[:, start:start + _PRODUCT_COLUMNS],
+                                                 axis=None))
+                     for start in range(0, rows.shape[0], _PRODUCT_COLUMNS))
         return product if finite or np.isfinite(product).all() else None
 
 
