@@ -215,8 +215,9 @@ def left_right_turn(v: ArrayLike = (1.0, 0.0, 0.5), axis: ArrayLike = (0.0, 0.0,
     real = np.round([left[0], right[0]], 12) + 0.0  # rounding residue and -0.0 hidden
     # the title states the idea; the numbers it rests on are a read-out in a corner
     ax.set_title(r"From the left $+\theta$, from the right $-\theta$", fontsize=10)
-    ax.text(0.98, 0.02, f"real parts of the products: {real[0]:g} and {real[1]:g}",
-            transform=ax.transAxes, ha="right", va="bottom", fontsize=9, color=_style.TEXT,
+    # (upper left: the legend takes the lower left, the turned vectors the right)
+    ax.text(0.02, 0.98, f"real parts of the products: {real[0]:g} and {real[1]:g}",
+            transform=ax.transAxes, ha="left", va="top", fontsize=9, color=_style.TEXT,
             gid="read-out")
     ax.legend(loc="lower left", fontsize=8, framealpha=0.9)
     return fig
