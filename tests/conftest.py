@@ -76,6 +76,19 @@ class Book:
         raise LookupError(f"the book build executed no notebook for {source}")
 
 
+@pytest.fixture(autouse=True)
+def oracle_digits_kept():
+    """A test that changes mpmath's working precision must restore it (``mpmath.workdps``): the
+    oracles' digits would otherwise depend on which tests ran before, and a run that reuses the
+    imported modules (mutmut runs pytest twice in one process) would see fewer of them."""
+    mpmath = sys.modules.get("mpmath")
+    before = mpmath.mp.dps if mpmath is not None else None
+    yield
+    if mpmath is not None and mpmath.mp.dps != before:
+        after, mpmath.mp.dps = mpmath.mp.dps, before
+        pytest.fail(f"the test left mpmath.mp.dps at {after} (it was {before}): use mpmath.workdps")
+
+
 def toc_files() -> list[str]:
     """Every document in _toc.yml, root first, as paths without suffix."""
     toc = yaml.safe_load((ROOT / "_toc.yml").read_text())

@@ -142,7 +142,7 @@ def quaternion_log(q):
     qm = mp(q)
     n = norm(qm[1:])
     length = norm(qm)
-    angle = mpmath.acos(qm[0] / length) if n != 0 else (mpmath.pi if qm[0] < 0 else mpmath.mpf(0))
+    angle = mpmath.atan2(n, qm[0])  # acos(s / |q|) would lose digits where the angle is tiny
     direction = [c / n for c in qm[1:]] if n != 0 else [mpmath.mpf(1), mpmath.mpf(0), mpmath.mpf(0)]
     return [mpmath.log(length)] + [c * angle for c in direction]
 

@@ -104,16 +104,16 @@ def test_one_element_and_a_batch_give_the_same_bits_at_extreme_lengths():
 def test_tiny_and_huge_vectors_keep_their_digits():
     import mpmath
 
-    mpmath.mp.dps = 40
-    for length in (1e-300, 1e-160, 1e-8, 1e8, 1e160, 1e300):
-        p = np.array([0.6, 0.0, -0.8]) * length
-        q = qt.from_mrp(p)
-        n2 = mpmath.mpf(length) ** 2
-        s = (1 - n2) / (1 + n2)
-        u = [2 * mpmath.mpf(c) / (1 + n2) for c in p]
-        exact = np.array([float(x) for x in (s, *u)])
-        exact = -exact if exact[0] < 0 else exact
-        np.testing.assert_allclose(q, exact, rtol=4e-16, atol=0)
+    with mpmath.workdps(40):
+        for length in (1e-300, 1e-160, 1e-8, 1e8, 1e160, 1e300):
+            p = np.array([0.6, 0.0, -0.8]) * length
+            q = qt.from_mrp(p)
+            n2 = mpmath.mpf(length) ** 2
+            s = (1 - n2) / (1 + n2)
+            u = [2 * mpmath.mpf(c) / (1 + n2) for c in p]
+            exact = np.array([float(x) for x in (s, *u)])
+            exact = -exact if exact[0] < 0 else exact
+            np.testing.assert_allclose(q, exact, rtol=4e-16, atol=0)
 
 
 def test_shapes_and_inputs_are_kept():
