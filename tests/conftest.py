@@ -9,9 +9,11 @@ import shlex
 import subprocess
 import sys
 import time
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 from hypothesis import HealthCheck, settings
@@ -74,6 +76,18 @@ class Book:
             if Path(record.uri).resolve() == source.resolve():
                 return cache.get_cache_bundle(record.pk).nb
         raise LookupError(f"the book build executed no notebook for {source}")
+
+
+@pytest.fixture(autouse=True)
+def random_draws_of_the_test_alone(request):
+    """A test module's ``RNG`` starts afresh for each test, from a seed made of the test's name:
+    a test draws the same numbers whichever tests ran before it, alone, in any order or in any
+    subset (mutmut runs only the tests that reach a mutant)."""
+    module = request.module
+    if isinstance(getattr(module, "RNG", None), np.random.Generator):
+        name = f"{module.__name__.rsplit('.', 1)[-1]}::{request.node.name}"
+        module.RNG = np.random.default_rng(zlib.crc32(name.encode()))
+    yield
 
 
 @pytest.fixture(autouse=True)

@@ -258,6 +258,46 @@ def test_every_plotting_function_is_checked_here():
     assert sorted(EVERY_FIGURE) == sorted(plotting.__all__)
 
 
+def drawn_text_boxes(fig) -> list[tuple[str, object]]:
+    """(text, box in pixels) of every text a draw of ``fig`` puts on the canvas: tick labels
+    outside the view, texts clipped away and empty strings are left out; an annotation's box
+    is its text's alone, without the arrow."""
+    import matplotlib.text as mtext
+
+    drawn = []
+    draw = mtext.Text.draw
+
+    def record(text, renderer):
+        draw(text, renderer)
+        if text.get_visible() and text.get_text().strip():
+            box = mtext.Text.get_window_extent(text, renderer)
+            clip = text.get_clip_box() if text.get_clip_on() else None
+            if clip is None or box.overlaps(clip):
+                drawn.append((text.get_text(), box))
+
+    mtext.Text.draw = record
+    try:
+        FigureCanvasAgg(fig).draw()
+    finally:
+        mtext.Text.draw = draw
+    return drawn
+
+
+@pytest.mark.parametrize("name", sorted(EVERY_FIGURE))
+def test_no_two_texts_of_a_figure_overlap_and_none_leaves_it(name):
+    """Tick labels, axis labels, titles, legends and the labels at arrow tips, as drawn: no two
+    share a pixel (1 px of their boxes' edges aside), and every one lies on the figure."""
+    fig = EVERY_FIGURE[name]()
+    drawn = drawn_text_boxes(fig)
+    width, height = fig.bbox.width, fig.bbox.height
+    for text, box in drawn:
+        assert box.x0 >= -0.5 and box.y0 >= -0.5, f"{text!r} leaves the figure"
+        assert box.x1 <= width + 0.5 and box.y1 <= height + 0.5, f"{text!r} leaves the figure"
+    for i, (text, box) in enumerate(drawn):
+        for other, other_box in drawn[:i]:
+            assert not box.padded(-1).overlaps(other_box.padded(-1)), (text, other)
+
+
 @pytest.mark.parametrize("name", sorted(EVERY_FIGURE))
 def test_figure_text_is_legible_on_a_phone(name):
     """The book shows a figure at the column's width: on a phone (340 px) its smallest text,
@@ -436,3 +476,27 @@ def test_titles_state_an_idea_not_a_read_out(name):
     titles += [fig._suptitle.get_text()] if fig._suptitle is not None else []
     read_outs = [t for t in titles if re.search(r"\d\.\d|\d[eE][-+]?\d|err", t)]
     assert read_outs == []
+
+
+def test_labels_of_tips_that_meet_on_the_screen_are_drawn_apart_and_near_them():
+    from rotors.book._tip_labels import label_tips
+
+    fig = Figure(figsize=(4, 4))
+    ax = fig.add_subplot(projection="3d")
+    tips = np.array([[1.0, 0.0, 0.0], [1.0, 0.0, 0.02], [1.0, 0.02, 0.0], [0.0, 0.0, 1.0]])
+    label_tips(ax, tips, ["first", "second", "third", "up"], ["C0", "C1", "C2", "C3"])
+    drawn = drawn_text_boxes(fig)
+    boxes = {text: box for text, box in drawn if text in ("first", "second", "third", "up")}
+    assert len(boxes) == 4
+    names = list(boxes)
+    for i in range(4):
+        for j in range(i):
+            assert not boxes[names[i]].overlaps(boxes[names[j]]), (names[i], names[j])
+    from mpl_toolkits.mplot3d import proj3d
+
+    x, y, _ = proj3d.proj_transform(*tips.T, ax.get_proj())
+    screen = ax.transData.transform(np.column_stack([x, y]))
+    for name, tip in zip(["first", "second", "third", "up"], screen):
+        box = boxes[name]
+        gap = np.hypot(max(box.x0 - tip[0], 0, tip[0] - box.x1), max(box.y0 - tip[1], 0, tip[1] - box.y1))
+        assert gap < 60, (name, gap)  # next to its tip, not thrown across the figure

@@ -34,7 +34,9 @@ def test_to_mrp_agrees_with_scipy_for_either_sign_and_any_length():
     p = qt.to_mrp(q)
     big = np.abs(p).max(axis=-1, keepdims=True)
     length = big[:, 0] * np.linalg.norm(p / np.where(big > 0, big, 1.0), axis=-1)  # no underflow
-    np.testing.assert_allclose(length, np.tan(ANGLES / 4), rtol=4e-16)
+    # the axis's normalisation, cos and sin of the half angle, the division and the norm here:
+    # a few roundings (2.5 eps at most over 300 random axes)
+    np.testing.assert_allclose(length, np.tan(ANGLES / 4), rtol=8e-16)
 
 
 def test_from_mrp_agrees_with_scipy_inside_and_beyond_the_unit_ball():

@@ -51,14 +51,14 @@ def readback_figure(axis: ArrayLike = (0.0, 1.0, 0.0), samples: int = 361) -> Fi
     degrees = np.degrees(angles)
     jump = 10.0 * np.abs(np.diff(values["matrix"], axis=0)).max()
     fig = Figure(figsize=(6.4, 6.2), facecolor=_FACE)  # fixed margins: a layout engine is slow
-    fig.subplots_adjust(left=0.12, right=0.83, top=0.98, bottom=0.08, hspace=0.12)
-    panels = [("Euler angles", "ZYX angles (°)", np.degrees(values["Euler angles"]),
+    fig.subplots_adjust(left=0.17, right=0.83, top=0.98, bottom=0.09, hspace=0.12)
+    panels = [("Euler angles", "ZYX\nangles (°)", np.degrees(values["Euler angles"]),
                ["yaw", "pitch", "roll"], np.degrees(jump)),
-              ("rotation vector", "rotation vector (rad)", values["rotation vector"],
+              ("rotation vector", "rotation\nvector (rad)", values["rotation vector"],
                ["$r_x$", "$r_y$", "$r_z$"], jump),
-              ("quaternion", "quaternion, $s \\geq 0$", values["quaternion"],
+              ("quaternion", "quaternion\n($s \\geq 0$)", values["quaternion"],
                ["$s$", "$x$", "$y$", "$z$"], jump),
-              ("matrix", "matrix entries", values["matrix"], None, jump)]
+              ("matrix", "matrix\nentries", values["matrix"], None, jump)]
     dashes = ["-", "--", ":", "-."]
     # yaw, pitch and roll turn about z, y and x: each drawn in its axis's colour
     colours = {"Euler angles": (_style.Z, _style.Y, _style.X), "rotation vector": _style.AXES,
@@ -83,6 +83,7 @@ def readback_figure(axis: ArrayLike = (0.0, 1.0, 0.0), samples: int = 361) -> Fi
         if i < 3:
             ax.tick_params(labelbottom=False)
     ax.set_xlabel("turn angle about the axis (°)", fontsize=_FONT)
+    fig.align_ylabels()
     return fig
 
 
@@ -102,7 +103,7 @@ def drift_figure(chain: Mapping[str, np.ndarray], repair: Mapping[str, np.ndarra
     """Draw the results of :func:`rotors.book.compare.drift_experiment` (two panels) and
     :func:`rotors.book.compare.repair_errors` (one)."""
     fig = Figure(figsize=(6.4, 7.4), facecolor=_FACE)  # fixed margins: a layout engine is slow
-    fig.subplots_adjust(left=0.13, right=0.97, top=0.96, bottom=0.07, hspace=0.55)
+    fig.subplots_adjust(left=0.13, right=0.97, top=0.96, bottom=0.085, hspace=0.55)
     step = chain["step"]
     ax = _axes(fig, 3, 1, 1)
     ax.loglog(step, chain["orthogonality"], color=_style.SERIES[1], lw=1.5,

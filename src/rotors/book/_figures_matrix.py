@@ -132,7 +132,7 @@ def double_cover(axis: ArrayLike = (2.0, 3.0, 6.0), samples: int = 401) -> Figur
     # a sixth of the width from the curves
     top.legend(loc="upper center", bbox_to_anchor=(0.5, -0.04), ncols=4, fontsize=9,
                frameon=False, handlelength=2.6, columnspacing=1.6)
-    bottom.set_title(r"distance from the start: the matrix is home at $2\pi$, $q$ is not")
+    bottom.set_title("distance from the start:\nthe matrix is home at $2\\pi$, $q$ is not")
     bottom.set_ylabel("distance")
     bottom.set_ylim(0.0, 3.15)
     bottom.set_xlabel(r"rotation angle $t$ about $\mathbf{k}$ (radians)")

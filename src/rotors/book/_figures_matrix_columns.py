@@ -12,6 +12,7 @@ from numpy.typing import ArrayLike
 from .. import quaternion
 from . import _style
 from ._figures_space import _arrow3d
+from ._tip_labels import label_tips
 
 __all__ = ["matrix_columns"]
 
@@ -40,15 +41,15 @@ def matrix_columns(q: ArrayLike) -> Figure:
     (line,) = ax.plot(*np.stack([-1.2 * axis, 1.2 * axis]).T, color=_style.AXIS,
                       ls=_style.AXIS_DASH, lw=1.2)
     line.set_gid("axis")
-    ax.text(*(1.3 * axis), f"axis, {np.degrees(angle):.0f}°", color=_style.AXIS, fontsize=11)
+    tips, texts, colours = [1.2 * axis], [f"axis, {np.degrees(angle):.0f}°"], [_style.AXIS]
     for j, (name, colour) in enumerate(zip("xyz", _style.AXES)):
         e = np.eye(3)[j]
         _arrow3d(ax, np.zeros(3), e, colour, f"e_{name}", lw=1.2, ls="--")
-        ax.text(*(1.12 * e), f"$\\mathbf{{e}}_{name}$", color=colour, fontsize=12,
-                ha="center", va="center")
         _arrow3d(ax, np.zeros(3), R[:, j], colour, f"R e_{name}", lw=2.6)
-        ax.text(*(1.16 * R[:, j]), f"$R\\,\\mathbf{{e}}_{name}$", color=colour, fontsize=12,
-                ha="center", va="center")
+        tips += [R[:, j], e]
+        texts += [f"$R\\,\\mathbf{{e}}_{name}$", f"$\\mathbf{{e}}_{name}$"]
+        colours += [colour, colour]
+    label_tips(ax, tips, texts, colours, fontsize=12)
     ax.set(xlim=(-1, 1), ylim=(-1, 1), zlim=(-1, 1))
     ax.set_box_aspect((1, 1, 1))
     ax.set_xlabel("x", fontsize=11)

@@ -18,6 +18,7 @@ from numpy.typing import ArrayLike
 from .. import quaternion
 from . import _style
 from .compare import euler_lerp
+from ._tip_labels import label_tips
 
 __all__ = [
     "interpolation_plane", "interpolation_speed", "short_path", "squad_rates", "small_angle_error",
@@ -345,30 +346,36 @@ def error_axes(q_ref: ArrayLike, q_est: ArrayLike) -> Figure:
     for n, title in enumerate(("in the reference body", "in the world")):
         ax = fig.add_subplot(1, 2, n + 1, projection="3d", facecolor=_FACE)
         ax.set_title(title, fontsize=_FONT + 1)
+        tips, texts, colours = [], [], []
         for j in range(3):
             if n == 0:
-                axis, label, style = np.eye(3)[j], f"${names[j]}_b$", "-"
+                axis, style = np.eye(3)[j], "-"
             else:
                 ax.quiver(0, 0, 0, *np.eye(3)[j], color=_GUIDE, lw=1.0, arrow_length_ratio=0.08)
-                ax.text(*(1.08 * np.eye(3)[j]), f"${names[j].upper()}$", color="0.4",
-                        fontsize=_FONT)
-                axis, label, style = frame[:, j], f"${names[j]}_b$", "--"
+                tips.append(np.eye(3)[j])
+                texts.append(f"${names[j].upper()}$")
+                colours.append("0.4")
+                axis, style = frame[:, j], "--"
             ax.quiver(0, 0, 0, *axis, color=_style.AXES[j], lw=1.2, linestyle=style,
                       arrow_length_ratio=0.08)
-            ax.text(*(1.1 * axis), label, color=_style.AXES[j], fontsize=_FONT)
+            tips.append(axis)
+            texts.append(f"${names[j]}_b$")
+            colours.append(_style.AXES[j])
         if n == 0:
             ax.quiver(0, 0, 0, *u_b, color=body_colour, lw=2.6, arrow_length_ratio=0.1,
                       gid="body error")
-            ax.text(*(1.15 * u_b), "axis of $e_b$", color=body_colour, fontsize=_FONT)
+            tips.append(u_b)
+            texts.append("axis of $e_b$")
+            colours.append(body_colour)
         else:
             ax.quiver(0, 0, 0, *u_w, color=world_colour, lw=2.6, arrow_length_ratio=0.1,
                       gid="world error")
-            ax.text(*(1.15 * u_w), "$e_w = R\\,e_b$", color=world_colour, fontsize=_FONT,
-                    ha="right")
             ax.quiver(0, 0, 0, *u_b, color=body_colour, lw=1.6, linestyle=":",
                       arrow_length_ratio=0.1, gid="mix-up")
-            ax.text(*(1.15 * u_b), "$e_b$'s numbers", color=body_colour, fontsize=_FONT - 1,
-                    ha="left")
+            tips += [u_w, u_b]
+            texts += ["$e_w = R\\,e_b$", "$e_b$'s numbers"]
+            colours += [world_colour, body_colour]
+        label_tips(ax, tips, texts, colours, fontsize=_FONT)
         for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
             setter(-1.0, 1.0)
         ax.set_box_aspect((1, 1, 1))

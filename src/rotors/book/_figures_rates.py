@@ -68,8 +68,8 @@ def constant_rate_trails(q0: ArrayLike, body_rate: ArrayLike, duration: float,
     ax.set_box_aspect((1, 1, 1))
     for ticks in (ax.set_xticks, ax.set_yticks, ax.set_zticks):
         ticks([-1.0, 0.0, 1.0])
-    ax.set_xlabel("x (world)", fontsize=10)
-    ax.set_ylabel("y (world)", fontsize=10)
+    ax.set_xlabel("x (world)", fontsize=10, labelpad=8)
+    ax.set_ylabel("y (world)", fontsize=10, labelpad=14)
     ax.set_zlabel("z (world)", fontsize=10)
     ax.tick_params(labelsize=9)
     ax.view_init(elev=22, azim=-60)

@@ -51,7 +51,7 @@ def _space(
         getattr(ax, f"set_{name}lim")(-limit, limit)
         getattr(ax, f"set_{name}ticks")([])
         getattr(ax, f"set_{name}label")(name, color=colour, fontsize=_FONT, labelpad=-12)
-    ax.set_box_aspect((1, 1, 1), zoom=1.15)
+    ax.set_box_aspect((1, 1, 1), zoom=1.0)
     for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
         axis.set_pane_color((0.97, 0.97, 0.96, 1.0))
     ax.grid(False)
@@ -246,52 +246,45 @@ def double_cover_body(
     q = q_of(t)
     along = q[:, 1:] @ k
     half = t <= 2 * np.pi
-    left.plot(
-        q[half, 0],
-        along[half],
-        color=_style.ROTOR,
-        lw=2.4,
-        label="first turn, t ≤ 2π",
-        gid="first turn",
-    )
-    left.plot(
-        q[~half, 0],
-        along[~half],
-        color=_style.ROTOR,
-        lw=1.6,
-        ls="--",
-        label="second turn",
-        gid="second turn",
-    )
+    left.plot(q[half, 0], along[half], color=_style.ROTOR, lw=2.4, gid="first turn")
+    left.plot(q[~half, 0], along[~half], color=_style.ROTOR, lw=1.6, ls="--", gid="second turn")
+    # direct labels inside the circle, where no mark or line is
+    left.text(0.0, 0.45, "first turn\n$0 \\leq t \\leq 2\\pi$", ha="center", va="center",
+              fontsize=_FONT - 2, color=_style.ROTOR, gid="first turn label")
+    left.text(0.0, -0.45, "second turn\n(dashed)", ha="center", va="center",
+              fontsize=_FONT - 2, color=_style.ROTOR, gid="second turn label")
     right = fig.add_subplot(1, 2, 2, projection="3d", facecolor=_FACE)
     names = {0.0: "0", np.pi / 2: "π/2", np.pi: "π", 3 * np.pi / 2: "3π/2", 2 * np.pi: "2π"}
-    for n, m in enumerate(marks):
+    for m in marks:
         qm = q_of(m)
+        point = np.array([qm[0], qm[1:] @ k])
         name = names.get(float(m), f"{m:.2f}")
-        (dot,) = left.plot([qm[0]], [qm[1:] @ k], "o", color=_style.TEXT, ms=5, gid=f"q at {name}")
+        left.plot(*point[:, None], "o", color=_style.TEXT, ms=5, gid=f"q at {name}")
+        # the label just outside the circle, along the radius through the mark
         left.annotate(
             f"t = {name}",
-            (qm[0], qm[1:] @ k),
+            point,
             textcoords="offset points",
-            xytext=(8 * np.sign(qm[0] + 1e-9), 8 * np.sign(qm[1:] @ k + 1e-9)),
+            xytext=tuple(7 * point),
             fontsize=_FONT - 1,
             color=_style.TEXT,
-            ha="left" if qm[0] >= 0 else "right",
+            ha="left" if point[0] > 0.3 else "right" if point[0] < -0.3 else "center",
+            va="bottom" if point[1] > 0.3 else "top" if point[1] < -0.3 else "center",
         )
     left.set_xlabel("scalar part $s$", fontsize=_FONT)
     left.set_ylabel(r"part along $\mathbf{k}$", fontsize=_FONT)
     left.set_aspect("equal")
-    left.set_xlim(-1.6, 1.6)
-    left.set_ylim(-1.35, 1.35)
+    left.set_xlim(-2.0, 2.0)
+    left.set_ylim(-1.3, 1.45)
+    left.set_xticks([-1, 0, 1])
+    left.set_yticks([-1, 0, 1])
     left.axhline(0, color="0.85", lw=0.8, zorder=0)
     left.axvline(0, color="0.85", lw=0.8, zorder=0)
     left.set_title("$q(t)$: back to 1 only at $t = 4\\pi$", fontsize=_FONT)
-    left.legend(loc="lower left", fontsize=_FONT - 2, framealpha=0.9)
     right.view_init(elev=25, azim=-60)
-    for name_, colour in zip("xyz", _style.AXES):
+    for name_ in "xyz":  # the body's own axes are named at their tips
         getattr(right, f"set_{name_}lim")(-1.1, 1.1)
         getattr(right, f"set_{name_}ticks")([])
-        getattr(right, f"set_{name_}label")(name_, color=colour, fontsize=_FONT, labelpad=-12)
     right.set_box_aspect((1, 1, 1), zoom=1.1)
     right.grid(False)
     _dart(right, quaternion.from_axis_angle(k, np.pi / 2), alpha=0.12, axes=False, gid="t = π/2")

@@ -126,8 +126,8 @@ def two_planes(angle: float = np.radians(40.0), v: ArrayLike = (0.6, 0.0, 0.8),
     fig = Figure(figsize=(6.4, 3.6), layout="constrained", facecolor=_FACE)  # phone: 6.4 in
     first, second = fig.subplots(1, 2)
     _panel(first, along, "real part", r"along $\mathbf{u}$",
-           r"plane of $1$ and $\mathbf{u}$: $+\varphi$, then $-\varphi$")
+           "plane of $1$ and $\\mathbf{u}$:\n$+\\varphi$, then $-\\varphi$")
     _panel(second, across, r"along $\mathbf{e}_1$",
            r"along $\mathbf{e}_2 = \mathbf{u}\times\mathbf{e}_1$",
-           r"plane across $\mathbf{u}$: $+\varphi$, then $+\varphi$")
+           "plane across $\\mathbf{u}$:\n$+\\varphi$, then $+\\varphi$")
     return fig
