@@ -212,9 +212,16 @@ async (phone) => {
     }
   }
   // tables: on a phone each fits the column (none hides columns behind a sideways scroll)
+  // a table or a display wider than its column scrolls inside its box, and shows it: the box
+  // fades at the edge where more lies (rotors-scroll.js marks it)
+  const cued = el => { const box = el.closest('.pst-scrollable-table-container, mjx-container');
+      return box && box.classList.contains('rotors-more-right'); };
   const wide_tables = !phone ? [] : [...article.querySelectorAll('table')]
-      .filter(t => t.scrollWidth > t.parentElement.clientWidth + 1)
+      .filter(t => t.scrollWidth > t.parentElement.clientWidth + 1 && !cued(t))
       .map(t => `${where(t)}: ${t.scrollWidth} px in a ${t.parentElement.clientWidth} px column`);
+  const uncued_displays = !phone ? [] : [...article.querySelectorAll('mjx-container[display="true"]')]
+      .filter(el => el.scrollWidth - el.clientWidth > 8 && !cued(el))
+      .map(el => `${where(el)}: ${el.scrollWidth} px in a ${el.clientWidth} px box`);
   // search: one field or button on screen (the sidebar's, or the article header's on a phone)
   const shown = el => { const r = el.getBoundingClientRect();
       return r.width > 0 && r.height > 0 && getComputedStyle(el).visibility !== 'hidden'; };
@@ -239,7 +246,7 @@ async (phone) => {
       .reduce((sum, n) => sum + n, 0);
   return {
     pictures, extent, code_lines,
-    wide_tables, search_buttons, scenes, wide_displays,
+    wide_tables, uncued_displays, search_buttons, scenes, wide_displays,
     theme: document.documentElement.dataset.theme, mode: document.documentElement.dataset.mode,
     title: document.title, sources: sources.length, containers, untypeset, merrors, raw,
     images: images.length, broken, animations, counts, links, srcs, inline,
@@ -546,7 +553,8 @@ class PageChecks:
         assert visit.console_errors == [] and visit.page_errors == [] and visit.blocked == []
         assert report["scroll_width"] <= report["viewport"], "the page scrolls sideways"
         assert report["overflow"] == []
-        assert report["wide_tables"] == [], "tables whose last columns scroll out of sight"
+        assert report["wide_tables"] == [], "tables whose last columns scroll out of sight unseen"
+        assert report["uncued_displays"] == [], "displays that scroll with no sign that they do"
         assert report["search_buttons"] == 1
         assert visit.screenshot.stat().st_size > 10_000
 

@@ -253,6 +253,18 @@ def check_cell(source: str) -> CellReport:
 
 
 @pytest.mark.parametrize("path", CHAPTERS, ids=IDS)
+def test_no_display_line_starts_with_a_bracket_that_tex_would_read_as_an_option(path):
+    """In TeX, ``\\begin{aligned}`` and ``\\\\`` take an optional argument in brackets: a
+    line of a display that starts with ``[0, v]`` right after either loses that bracket (the
+    left side of an equation vanished that way). Such a line starts ``{}[``."""
+    text = path.read_text(encoding="utf-8")
+    swallowed = re.findall(
+        r"(?:\\begin\{(?:aligned|alignedat|gathered|split)\}|\\\\)[ \t]*\n?[ \t]*\[[^\]\n]*",
+        text)
+    assert swallowed == []
+
+
+@pytest.mark.parametrize("path", CHAPTERS, ids=IDS)
 def test_chapter_layout(path):
     text = path.read_text(encoding="utf-8")
     assert text.startswith("---\njupytext:"), "a jupytext header comes first"

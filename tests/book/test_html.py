@@ -127,6 +127,22 @@ def test_no_page_loads_anything_remote(book):
         assert not re.search(r"(@import|url\()\s*['\"]?(https?:)?//", text), css.name
 
 
+def test_no_link_or_reference_shows_raw_tex(book):
+    """A cross-reference takes its text from the heading it names, and a bibliography entry
+    from the .bib file: TeX in either (a heading with math, \\emph in a field) would show as
+    raw backslashes, since neither is typeset."""
+    from bs4 import BeautifulSoup
+
+    raw = []
+    for page in sorted(book.html.rglob("*.html")):
+        soup = BeautifulSoup(page.read_text(encoding="utf-8"), "html.parser")
+        for node in soup.select("a.reference span.std-ref, div.citation, dl.citation"):
+            text = node.get_text(" ", strip=True)
+            if re.search(r"\\[A-Za-z]+", text):
+                raw.append(f"{page.relative_to(book.html)}: {text[:80]}")
+    assert raw == []
+
+
 def test_mathjax_is_served_from_the_book(book):
     page = book.html / "chapters" / "01_plane.html"
     scripts = [u for u in parse(page).loads if "mathjax" in u.lower()]

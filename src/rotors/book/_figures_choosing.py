@@ -110,7 +110,7 @@ def drift_figure(chain: Mapping[str, np.ndarray], repair: Mapping[str, np.ndarra
               label=r"matrix, $\|R^{\mathsf{T}}R - I\|$", gid="orthogonality")
     ax.loglog(step, np.maximum(chain["norm"], 1e-17), color=_style.SERIES[0], lw=1.5,
               label=r"quaternion, $||q| - 1|$", gid="norm")
-    _decades(ax, (1e-17, 1e-12))
+    _decades(ax, (1e-17, 1e-10))  # the decades above the curves hold the legend
     ax.set_ylabel("constraint error", fontsize=_FONT)
     ax.set_title("Composing small random rotations, one product at a time", fontsize=_FONT + 1)
     ax.legend(loc="upper left", fontsize=_FONT - 1, framealpha=0.9)
@@ -120,7 +120,7 @@ def drift_figure(chain: Mapping[str, np.ndarray], repair: Mapping[str, np.ndarra
                                ("quaternion, normalised", _style.SERIES[0], "-")):
         ax.loglog(step, np.maximum(chain[name], 1e-17), color=color, ls=style, lw=1.5, label=name,
                   gid=name)
-    _decades(ax, (1e-17, 1e-12))
+    _decades(ax, (1e-17, 1e-10))  # the decades above the curves hold the legend
     ax.set_xlabel("number of products", fontsize=_FONT)
     ax.set_ylabel("angle error (rad)", fontsize=_FONT)
     ax.legend(loc="upper left", fontsize=_FONT - 1, framealpha=0.9)
@@ -138,5 +138,6 @@ def drift_figure(chain: Mapping[str, np.ndarray], repair: Mapping[str, np.ndarra
     ax.set_xlabel(r"constraint error before the repair", fontsize=_FONT)
     ax.set_ylabel("angle added (rad)", fontsize=_FONT)
     ax.set_title("What a repair does to a stretched rotation", fontsize=_FONT + 1)
-    ax.legend(loc="upper left", fontsize=_FONT - 1, framealpha=0.9)
+    # the legend between the Gram-Schmidt line (above) and the other two (below)
+    ax.legend(loc="lower right", bbox_to_anchor=(1.0, 0.12), fontsize=_FONT - 1, framealpha=0.9)
     return fig

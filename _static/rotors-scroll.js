@@ -1,0 +1,35 @@
+// Rotors: a display formula or a table wider than its box (on a phone, mostly) is marked on
+// the side where more of it lies; rotors.css fades that edge, so the box reads as one to
+// scroll, not as a formula cut off. Marked again as the reader scrolls it, on a resize, and
+// once MathJax has typeset the page (typesetting changes the widths).
+(function () {
+  "use strict";
+  var BOXES = 'mjx-container[display="true"], .pst-scrollable-table-container';
+
+  function mark(box) {
+    // only a box that scrolls; a few pixels are the overhang of a glyph, not a hidden part
+    // (inline math is left out: MathJax's inline boxes overhang their own width)
+    var scrolls = /auto|scroll/.test(getComputedStyle(box).overflowX);
+    var hidden = scrolls ? box.scrollWidth - box.clientWidth : 0;
+    box.classList.toggle("rotors-more-right", hidden > 8 && box.scrollLeft < hidden - 2);
+    box.classList.toggle("rotors-more-left", hidden > 8 && box.scrollLeft > 2);
+  }
+
+  function markAll() {
+    document.querySelectorAll(BOXES).forEach(mark);
+  }
+
+  document.addEventListener("scroll", function (event) {
+    var box = event.target;
+    if (box instanceof Element && box.matches(BOXES)) {
+      mark(box);
+    }
+  }, true);
+  window.addEventListener("resize", markAll);
+  window.addEventListener("load", function () {
+    markAll();
+    if (window.MathJax && MathJax.startup && MathJax.startup.promise) {
+      MathJax.startup.promise.then(markAll);
+    }
+  });
+})();
