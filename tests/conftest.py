@@ -79,6 +79,21 @@ class Book:
 
 
 @pytest.fixture(autouse=True)
+def caches_emptied_under_mutmut():
+    """Under mutmut (which sets MUTANT_UNDER_TEST) the package's caches (of built formulas, of
+    parsed sequences) start empty for each test: mutmut maps each function to the tests that
+    call it, and a hit in a cache filled by an earlier test would hide the call."""
+    if "MUTANT_UNDER_TEST" in os.environ:
+        for name, module in list(sys.modules.items()):
+            if name == "rotors" or name.startswith("rotors."):
+                for value in list(vars(module).values()):
+                    if callable(getattr(value, "cache_clear", None)) and str(
+                            getattr(value, "__module__", "")).startswith("rotors"):
+                        value.cache_clear()
+    yield
+
+
+@pytest.fixture(autouse=True)
 def random_draws_of_the_test_alone(request):
     """A test module's ``RNG`` starts afresh for each test, from a seed made of the test's name:
     a test draws the same numbers whichever tests ran before it, alone, in any order or in any

@@ -98,11 +98,6 @@ def _sequence(seq: str, sizes: tuple[int, ...] = (3,)) -> tuple[tuple[int, ...],
     return _parse(seq, sizes)
 
 
-@functools.lru_cache(maxsize=64)
-def _parsed(seq: str, sizes: tuple[int, ...]) -> tuple[tuple[int, ...], bool]:
-    return _parse(seq, sizes)  # (an invalid string raises, and is not cached)
-
-
 def _parse(seq: str, sizes: tuple[int, ...]) -> tuple[tuple[int, ...], bool]:
     ok = (
         isinstance(seq, str) and len(seq) in sizes
@@ -122,6 +117,11 @@ def _parse(seq: str, sizes: tuple[int, ...]) -> tuple[tuple[int, ...], bool]:
     axes = tuple(_AXES.index(ch) for ch in seq.lower())
     # pragma: no mutate end
     return axes, seq.isupper()
+
+
+# The caches wrap plain functions, not decorated ones: mutmut mutates only plain functions.
+# (An invalid string raises, and is not cached.)
+_parsed = functools.lru_cache(maxsize=64)(_parse)
 
 
 class _Zero:
@@ -363,7 +363,7 @@ def to_euler(q: ArrayLike, seq: str, degrees: bool = False,
             arr = np.where(normal[..., None], arr, _checks.nonzero_quaternion(arr)[0])
     rows = _checks.canonical_rows(arr)  # q and -q: the same bits
     shape = rows.shape[:-1]
-    out, _ = _blocks.apply(_angles_formula(axes, intrinsic, band), 4, [rows.reshape(-1, 4)])
+    out, _ = _blocks.apply(_cached_angles_formula(axes, intrinsic, band), 4, [rows.reshape(-1, 4)])
     if out[:, 3].any():
         warnings.warn(
             f"gimbal lock in to_euler(q, {seq!r}): the middle angle is within "
@@ -376,7 +376,6 @@ def to_euler(q: ArrayLike, seq: str, degrees: bool = False,
     return np.rad2deg(angles) if degrees else angles
 
 
-@functools.lru_cache(maxsize=256)
 def _angles_formula(axes: tuple[int, ...], intrinsic: bool, band: float) -> _blocks.Formula:
     """Return the angles of sequence ``axes`` as a formula of the components (s, x, y, z) of a
     canonical quaternion of normal length (see :mod:`rotors._blocks`): the three angles in the
@@ -411,3 +410,6 @@ def _angles_formula(axes: tuple[int, ...], intrinsic: bool, band: float) -> _blo
         return (ordered[0] + 0.0, ordered[1] + 0.0, ordered[2] + 0.0, near)
 
     return formula
+
+
+_cached_angles_formula = functools.lru_cache(maxsize=256)(_angles_formula)

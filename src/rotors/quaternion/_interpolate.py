@@ -18,6 +18,8 @@ quotient :math:`\sin(x)/x` is evaluated as written (it has no cancellation) with
 
 from __future__ import annotations
 
+import functools
+
 import math
 from typing import Any
 
@@ -371,7 +373,7 @@ def _slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike, *, short: bool) -> FloatA
     the two ends changes sign. The formula has no division by a small number unless the ends
     are nearly opposite (:math:`\Omega` near :math:`\pi`).
     """
-    formula = _SLERP_SHORT if short else _SLERP_ALONG
+    formula = _cached_slerp_formula(short)
     one_a, one_b = _checks.one_scaled_row(q0, 4), _checks.one_scaled_row(q1, 4)
     if one_a and one_b and isinstance(t, float) and math.isfinite(t):  # one element: lean
         out, finite = _blocks.one(formula, 4, [*one_a[0], *one_b[0], float(t)])
@@ -427,7 +429,8 @@ def _slerp_formula(short: bool) -> _blocks.Formula:
     return formula
 
 
-_SLERP_SHORT, _SLERP_ALONG = _slerp_formula(True), _slerp_formula(False)
+# built on first use, not at import: mutmut selects a mutant of a function when it is called
+_cached_slerp_formula = functools.lru_cache(maxsize=2)(_slerp_formula)
 
 
 def angle_between(p: ArrayLike, q: ArrayLike, degrees: bool = False) -> FloatArray:

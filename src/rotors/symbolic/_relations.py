@@ -103,7 +103,6 @@ class Relations:
             return rem
 
 
-@lru_cache(maxsize=256)
 def _groebner(polys: tuple[sp.Expr, ...], gens: tuple[sp.Expr, ...]) -> tuple[sp.Expr, ...]:
     """A Gröbner basis of ``polys``: themselves if their leading terms are pairwise coprime."""
     leads = [sp.Poly(p, *gens).monoms(order="lex")[0] for p in polys]
@@ -111,6 +110,10 @@ def _groebner(polys: tuple[sp.Expr, ...], gens: tuple[sp.Expr, ...]) -> tuple[sp
            m in enumerate(leads) for n in leads[i + 1:]):
         return polys  # Buchberger's first criterion: every S-polynomial reduces to zero
     return tuple(sp.groebner(polys, *gens, order="lex").exprs)
+
+
+# cached around the plain function (mutmut mutates only undecorated ones)
+_groebner = lru_cache(maxsize=256)(_groebner)
 
 
 def reduce_denominators(expr: sp.Expr, relations: Relations) -> sp.Expr:
@@ -140,7 +143,6 @@ def poly_remainder(poly: sp.Expr, relations: Relations) -> sp.Expr | None:
     return _poly_remainder(poly, tuple(relations.basis()), gens)
 
 
-@lru_cache(maxsize=1024)
 def _poly_remainder(poly: sp.Expr, relations_basis: tuple[sp.Expr, ...],
                     gens: tuple[sp.Expr, ...]) -> sp.Expr | None:
     """(cached: the entries of a matrix share their denominators and, without angles, their
@@ -152,6 +154,10 @@ def _poly_remainder(poly: sp.Expr, relations_basis: tuple[sp.Expr, ...],
     except (ValueError, sp.polys.polyerrors.CoercionFailed):
         return None
     return element.rem(basis).as_expr() if basis else element.as_expr()
+
+
+# cached around the plain function (mutmut mutates only undecorated ones)
+_poly_remainder = lru_cache(maxsize=1024)(_poly_remainder)
 
 
 def reduced_numerator(expr: sp.Expr, relations: Relations) -> sp.Expr | None:
