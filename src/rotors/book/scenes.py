@@ -615,7 +615,9 @@ def split_scene(v: ArrayLike, axis: ArrayLike, angle: float) -> Scene:
             dash="dashdot",
             tip_label="axis <b>u</b>",
         ),
-        *arrow(origin, vec, _style.V, "v", tip_label="<b>v</b>"),
+        # v's name beside its middle: its tip is v-perpendicular's tip too
+        *arrow(origin, vec, _style.V, "v", tip_label=""),
+        label(0.55 * vec + 0.2 * perpendicular / radius, "<b>v</b>", _style.V),
     ]
     traces += arrow(origin, parallel, _style.V_PAR, "v∥", width=9, tip_label="") + [
         label(0.5 * parallel + 0.18 * perpendicular / radius, "<b>v</b><sub>∥</sub>",
@@ -641,7 +643,18 @@ def split_scene(v: ArrayLike, axis: ArrayLike, angle: float) -> Scene:
         "rotated": rotated,
         "turned_perpendicular": turned_perp,
     }
-    camera = {"eye": {"x": 1.19, "y": -1.19, "z": 0.47}}
+    # The camera looks down on the plane across u (u up), from the side away from the middle of
+    # the arc, so that the circle opens up and neither v-perpendicular nor its turned copy
+    # points at the viewer; it aims at the middle of v-parallel (plotly's centre is in units
+    # of the box, which spans -0.5 to 0.5).
+    middle = perpendicular / radius + turned_perp / radius
+    if np.linalg.norm(middle) < 1e-9:  # a half turn: the arc's middle is across both
+        middle = np.cross(k, perpendicular) / radius
+    middle = middle / np.linalg.norm(middle)
+    eye = -1.05 * middle + 0.95 * k
+    centre = 0.5 * parallel / (2.0 * limit)
+    camera = {"eye": dict(zip("xyz", eye.tolist())), "center": dict(zip("xyz", centre.tolist())),
+              "up": dict(zip("xyz", k.tolist()))}
     return scene(traces, alt, limit=limit, camera=camera, data=data)
 
 
@@ -720,7 +733,7 @@ def sandwich_scene(
             ),
             _line(np.stack([bar_at, bar_at + real * k]), _style.V_PAR, "real part of p v", 14),
             label(
-                bar_at + (real - 0.18 * np.sign(real or 1.0)) * k + 0.0 * side,
+                bar_at + (real + 0.16 * np.sign(real or 1.0)) * k,  # past the end of the bar
                 f"real part {real:+.2f}".replace("-", "−"),
                 _style.V_PAR,
                 13,
@@ -753,7 +766,13 @@ def sandwich_scene(
         "u turned by twice phi, its part along u whole again and a real part of zero."
     )
     data = {"theta": theta, "q": q, "left": left, "sandwich": sandwich, "v": vec, "k": k}
-    camera = {"eye": {"x": 1.25, "y": -1.10, "z": 0.47}}
+    # looking down on the plane across u (u up), from the side, so that v-perpendicular and
+    # the bar of the real part stand left and right; aimed at the middle of v-parallel
+    # (plotly's centre is in units of the box, which spans -0.5 to 0.5)
+    eye = -1.1 * np.cross(k, side) + 0.85 * k
+    centre = 0.5 * parallel / (2.0 * limit)
+    camera = {"eye": dict(zip("xyz", eye.tolist())), "center": dict(zip("xyz", centre.tolist())),
+              "up": dict(zip("xyz", k.tolist()))}
     return scene(
         steps_[opening][1] if 0 <= opening < steps else steps_[0][1],
         alt,
@@ -849,7 +868,8 @@ def gimbal_lock_scene(
         locked = alignment[-1] > 1 - 1e-9
         traces.append(
             label(
-                [0.0, 0.0, -1.75],
+                # below the rings and to the right of the axes' tips, as the camera sees it
+                [0.7, 0.9, -1.75],
                 "axes 1 and 3 coincide: locked"
                 if locked
                 else f"|axis 1 · axis 3| = {alignment[-1]:.2f}",
@@ -888,7 +908,10 @@ def gimbal_lock_scene(
 
 
 def turn_order_scene(
-    first: ArrayLike | None = None, second: ArrayLike | None = None, gap: float = 3.2
+    first: ArrayLike | None = None,
+    second: ArrayLike | None = None,
+    gap: float = 3.2,
+    names: tuple[str, str] = ("r₁", "r₂"),
 ) -> Scene:
     r"""Two turns in both orders, or one turn about a world axis and about a body axis.
 
@@ -898,7 +921,8 @@ def turn_order_scene(
     (:func:`rotors.quaternion.mul`). Defaults: the chapter's drone, a yaw of 90° about
     :math:`z`, then a turn of 60° about :math:`y`. The two end poses differ: turns do not
     commute, and a turn about a world axis multiplies on the left. Faint: the pose after the
-    first turn, which both share.
+    first turn, which both share. ``names`` names the two turns in the labels (the chapter
+    calls them q and r).
 
     Examples
     --------
@@ -925,9 +949,10 @@ def turn_order_scene(
     body_ = qt.mul(r1, r2)
     left, right = np.array([0.0, -gap / 2, 0.0]), np.array([0.0, gap / 2, 0.0])
     traces = []
+    one, two = names
     for at_, q, title in (
-        (left, world, "about the world's y: r₂ r₁"),
-        (right, body_, "about the body's y: r₁ r₂"),
+        (left, world, f"second turn about a world axis: {two} {one}"),
+        (right, body_, f"about the body's own axis: {one} {two}"),
     ):
         traces += body(r1, "after the first turn", at=at_, axes=False, opacity=0.15)
         traces += body(q, title, at=at_, opacity=0.7)
@@ -947,7 +972,7 @@ def turn_order_scene(
         "nose_world": qt.to_matrix(world)[:, 0],
         "nose_body": qt.to_matrix(body_)[:, 0],
     }
-    camera = {"eye": {"x": 1.30, "y": -0.47, "z": 0.58}}
+    camera = {"eye": {"x": 1.05, "y": -0.38, "z": 0.47}}  # close in: the darts fill the width
     return scene(traces, alt, limit=(1.3, gap / 2 + 1.3, 1.3), camera=camera, data=data)
 
 
