@@ -310,7 +310,9 @@ def gyro_integration(t: ArrayLike, truth: ArrayLike, estimates: Mapping[str, Arr
     bottom.set_ylabel("attitude error (°)", fontsize=_FONT)
     bottom.set_title("angle between estimate and truth", fontsize=_FONT + 1)
     bottom.set_xlabel("time (s)", fontsize=_FONT)
-    top.legend(loc="upper left", fontsize=_FONT - 1)
+    # below both panels, where it hides no curve (a drift may climb anywhere in either)
+    fig.legend(*top.get_legend_handles_labels(), loc="outside lower center", ncols=2,
+               fontsize=_FONT - 1, frameon=False)
     return fig
 
 

@@ -46,9 +46,10 @@ def first_order_spiral(step: float = 0.01, steps: int = 10_000) -> Figure:
     reach = 1.08 * float(np.abs(first).max())
     ax.plot(first.real, first.imag, color=_style.SERIES[1], lw=0.6, gid="first order",
             label=r"first-order factors $1 + i\,\omega\,\mathrm{d}t$")
-    # solid: its sixteen laps lie on one another, and dashes would fill in lap after lap
-    ax.plot(exact.real, exact.imag, color=_style.ROTOR, lw=2.2, gid="exact",
-            label=r"rotor factors $e^{i\omega\,\mathrm{d}t}$")
+    # solid, with a diamond every 500th step (dashes would fill in lap after lap: its
+    # sixteen laps lie on one another); the diamonds tell it from the spiral without colour
+    ax.plot(exact.real, exact.imag, color=_style.ROTOR, lw=2.2, gid="exact", marker="D",
+            ms=4.5, markevery=500, label=r"rotor factors $e^{i\omega\,\mathrm{d}t}$")
     ax.plot(first[-1].real, first[-1].imag, "o", color=_style.SERIES[1], ms=6,
             gid="first order end")
     ax.plot(exact[-1].real, exact[-1].imag, "s", color=_style.ROTOR, ms=6, gid="exact end")

@@ -106,7 +106,13 @@ def fourth_dimension_leak(v: ArrayLike = (0.6, 0.0, 0.8), axis: ArrayLike = (0.0
         _degrees_axis(ax, deg)
         ax.set_title(name)
     axes[0].set_ylabel("value (units of length)")
-    axes[1].legend(loc="lower center", fontsize=9, framealpha=0.9)
+    axes[0].set_ylim(-0.95, 0.95)  # the dashed line at 0.8 clear of the frame
+    # one legend for both panels, below them, where it hides no curve
+    for ax in axes:  # a name that fits under a half-width panel
+        ax.set_xlabel(r"rotor angle $\theta$ (°)")
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncols=2,
+               fontsize=9, frameon=False)
+    fig.get_layout_engine().set(wspace=0.08)  # "360" of one panel apart from "0" of the next
     return fig
 
 

@@ -202,14 +202,14 @@ def hamilton_cycle() -> Figure:
         right.annotate("", xy=(head.real, head.imag), xytext=(tail.real, tail.imag),
                        arrowprops={"arrowstyle": "-|>", "color": _GREY, "lw": 1.5,
                                    "connectionstyle": "arc3,rad=-0.3"})
-        mid = 0.5 * (a + b) * 1.7
+        mid = 0.5 * (a + b) * 2.25  # outside the arc, which bulges out to about 0.8
         third = names[(n + 2) % 3]
         right.text(mid.real, mid.imag, f"${names[n]}{names[(n + 1) % 3]} = {third}$",
                    fontsize=11, color=_GREY, ha="center", va="center")
-    right.text(0.0, -0.05, "with the arrow: $+$\nagainst it: $-$", fontsize=10,
+    right.text(0.0, -1.55, "with the arrow: $+$, against it: $-$", fontsize=10,
                color=_GREY, ha="center", va="center")
     right.set_xlim(-1.6, 1.6)
-    right.set_ylim(-1.3, 1.5)
+    right.set_ylim(-1.75, 1.5)
     right.set_aspect("equal")
     right.set_axis_off()
     right.set_title("The cycle i → j → k → i", fontsize=11)

@@ -368,7 +368,8 @@ def _show_columns(lines: list, matrix: np.ndarray) -> None:
 def _space_axes(fig: Figure, position, limit: float, elev: float = 20.0, azim: float = -58.0,
                 low: float = -1.0, ticks: bool = True) -> Axes:
     """A 3D axes with equal scales, transparent panes, no grid and few ticks; the axis names
-    in the axes' colours."""
+    in the axes' colours. Without ``ticks`` no box either: no edges, no names (the bodies
+    name their own axes at the tips), so that nothing crosses a read-out or a legend."""
     ax = _axes(fig, *position, projection="3d")
     ax.view_init(elev=elev, azim=azim)
     ax.set_xlim(-limit, limit)
@@ -383,6 +384,10 @@ def _space_axes(fig: Figure, position, limit: float, elev: float = 20.0, azim: f
         shown = [t for t in marks if low * limit <= t] if name == "z" else marks
         getattr(ax, f"set_{name}ticks")(shown)
     ax.tick_params(labelsize=_FONT - 2, pad=-3)
+    if not ticks:
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+            axis.line.set_visible(False)
+            axis.label.set_visible(False)
     return ax
 
 

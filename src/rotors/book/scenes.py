@@ -869,7 +869,7 @@ def gimbal_lock_scene(
         traces.append(
             label(
                 # below the rings and to the right of the axes' tips, as the camera sees it
-                [0.7, 0.9, -1.75],
+                [1.1, 1.45, -1.75],
                 "axes 1 and 3 coincide: locked"
                 if locked
                 else f"|axis 1 · axis 3| = {alignment[-1]:.2f}",
