@@ -336,8 +336,10 @@ def nose_paths(keys: ArrayLike, samples_per_segment: int = 30) -> Figure:
     smooth = quaternion.squad(q, np.linspace(0.0, len(q) - 1.0, len(piecewise)))
     fig = Figure(figsize=(6.4, 4.2), layout="constrained", facecolor=_FACE)
     ax = _space(fig, (1, 1, 1), limit=1.05, elev=28, azim=-40)
-    u, w = np.mgrid[0 : 2 * np.pi : 37j, 0 : np.pi : 19j]
-    ax.plot_wireframe(np.cos(u) * np.sin(w), np.sin(u) * np.sin(w), np.cos(w), color="0.72", lw=0.4)
+    # a sparse, faint sphere: the paths and the names of the keys read over it
+    u, w = np.mgrid[0 : 2 * np.pi : 25j, 0 : np.pi : 13j]
+    ax.plot_wireframe(np.cos(u) * np.sin(w), np.sin(u) * np.sin(w), np.cos(w), color="0.72",
+                      lw=0.35, alpha=0.45)
     nose = lambda r: quaternion.to_matrix(r)[..., :, 0]  # noqa: E731 - one line, one use
     ax.plot(
         *nose(piecewise).T,

@@ -1057,10 +1057,18 @@ def slerp_scene(
                 "hoverinfo": "name",
             }
         )
-        middle = path[len(path) // 2]
-        traces.append(label(1.16 * middle, name, colour, 15))
+    # each path named beyond its middle, on the side away from the other path
+    middles = [noses(slerp_q)[len(t) // 2], noses(euler_q)[len(t) // 2]]
+    apart_ = middles[1] - middles[0]
+    apart_ = apart_ / max(float(np.linalg.norm(apart_)), 1e-9)
+    for middle, away, (name, colour) in zip(
+        middles,
+        (-apart_, apart_),
+        (("slerp", _style.METHODS["slerp"]), ("Euler angles", _style.METHODS["Euler angles"])),
+    ):
+        traces.append(label(1.1 * middle + 0.28 * away, name, colour, 15))
     for q, name in ((a, "q₀"), (b, "q₁")):
-        traces += body(q, name, scale=0.85, opacity=0.45)
+        traces += body(q, name, scale=0.6, opacity=0.3)  # small: the paths are the subject
         traces.append(label(1.3 * noses(q), name, _style.TEXT, 15))
     alt = (
         "A 3D scene to turn: a faint unit sphere, two paper-dart bodies at the key "
@@ -1079,5 +1087,13 @@ def slerp_scene(
         "euler_steps": step_angles(euler_marks),
         "apart": np.arccos(np.clip(np.sum(noses(slerp_q) * noses(euler_q), axis=-1), -1, 1)),
     }
-    camera = {"eye": {"x": 1.35, "y": -0.52, "z": 0.94}}
+    # the camera faces the two paths from outside the sphere, turned halfway to the horizon
+    # (z stays up), so that the paths open up in front of the bodies instead of edge-on
+    towards = middles[0] + middles[1]
+    towards = towards / max(float(np.linalg.norm(towards)), 1e-9)
+    level = towards * np.array([1.0, 1.0, 0.0])
+    if np.linalg.norm(level) > 1e-6:
+        towards = towards + 0.8 * level / np.linalg.norm(level)
+    eye = 1.55 * towards / np.linalg.norm(towards)
+    camera = {"eye": dict(zip("xyz", eye.tolist()))}
     return scene(traces, alt, limit=1.4, camera=camera, data=data)
