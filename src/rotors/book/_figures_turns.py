@@ -118,7 +118,7 @@ def turns_do_not_commute(
     >>> from rotors.book import plotting
     >>> fig = plotting.turns_do_not_commute()
     >>> [ax.get_title() for ax in fig.axes]
-    ['first 90° about z, then 90° about y', 'first 90° about y, then 90° about z']
+    ['first 90° about z,\nthen 90° about y', 'first 90° about y,\nthen 90° about z']
     """
     r1 = (
         quaternion.from_axis_angle([0.0, 0.0, 1.0], np.pi / 2)
@@ -135,7 +135,7 @@ def turns_do_not_commute(
         ax = _space(fig, (1, 2, n + 1))
         _dart(ax, a, alpha=0.15, axes=False, gid="after the first turn")
         _dart(ax, quaternion.mul(b, a), gid="end", colour=_style.V_PERP, alpha=0.55)
-        ax.set_title(f"first {na}, then {nb}", fontsize=_FONT)
+        ax.set_title(f"first {na},\nthen {nb}", fontsize=_FONT)  # two lines: the titles meet
     return fig
 
 

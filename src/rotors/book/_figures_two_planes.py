@@ -24,7 +24,8 @@ __all__ = ["two_planes"]
 _FACE = "none"  # transparent: the figure sits on the page, light or dark (plotting.py)
 _GUIDE = "0.6"
 _COLOURS = {"start": _style.V, "left": _style.LEFT["color"], "sandwich": _style.ROTATED}
-_LABELS = {"start": "start", "left": r"after $p\,\cdot$", "sandwich": r"after $p\,\cdot\,p^*$"}
+_LABELS = {"start": r"the part of $\mathbf{v}$", "left": r"$p\,$ times it",
+           "sandwich": r"$p\,$ times it times $p^*$"}
 #: The start is drawn wide and pale and the sandwich dashed, so that both show where they meet.
 _STROKES = {"start": (5.0, "-", 0.45), "left": (2.2, "-", 1.0), "sandwich": (2.2, "--", 1.0)}
 
@@ -51,7 +52,6 @@ def _panel(ax: Axes, points: dict[str, np.ndarray], xlabel: str, ylabel: str,
     ax.set_ylabel(ylabel, fontsize=9.5)
     ax.set_title(title, fontsize=10)
     ax.tick_params(labelsize=9)
-    ax.legend(loc="lower left", fontsize=9, framealpha=0.9)
 
 
 def two_planes(angle: float = np.radians(40.0), v: ArrayLike = (0.6, 0.0, 0.8),
@@ -130,4 +130,7 @@ def two_planes(angle: float = np.radians(40.0), v: ArrayLike = (0.6, 0.0, 0.8),
     _panel(second, across, r"along $\mathbf{e}_1$",
            r"along $\mathbf{e}_2 = \mathbf{u}\times\mathbf{e}_1$",
            "plane across $\\mathbf{u}$:\n$+\\varphi$, then $+\\varphi$")
+    # one legend for both planes, below them, where it hides no arrow and no circle
+    fig.legend(*first.get_legend_handles_labels(), loc="outside lower center", ncols=3,
+               fontsize=9, frameon=False)
     return fig
