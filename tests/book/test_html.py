@@ -143,6 +143,20 @@ def test_no_link_or_reference_shows_raw_tex(book):
     assert raw == []
 
 
+def test_no_reference_repeats_the_word_before_it(book):
+    """A reference to an exercise, a theorem or a figure renders with its own word ("Exercise
+    6.5"): prose that names the kind first reads "exercise Exercise 6.5"."""
+    from bs4 import BeautifulSoup
+
+    doubled = []
+    for page in sorted(book.html.rglob("*.html")):
+        text = BeautifulSoup(page.read_text(encoding="utf-8"), "html.parser").get_text(" ")
+        for m in re.finditer(r"\b(exercise|theorem|corollary|figure|fig\.|section|chapter|"
+                             r"table|equation)\s+\1(?=\s)", text, re.IGNORECASE):
+            doubled.append(f"{page.relative_to(book.html)}: ...{text[m.start() - 30:m.end() + 8]}")
+    assert doubled == []
+
+
 def test_mathjax_is_served_from_the_book(book):
     page = book.html / "chapters" / "01_plane.html"
     scripts = [u for u in parse(page).loads if "mathjax" in u.lower()]
