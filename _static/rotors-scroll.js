@@ -1,18 +1,21 @@
-// Rotors: a display formula or a table wider than its box (on a phone, mostly) is marked on
+// Rotors: a formula or a table wider than its box (on a phone, mostly) is marked on
 // the side where more of it lies; rotors.css fades that edge, so the box reads as one to
 // scroll, not as a formula cut off. Marked again as the reader scrolls it, on a resize, and
 // once MathJax has typeset the page (typesetting changes the widths).
 (function () {
   "use strict";
-  var BOXES = 'mjx-container[display="true"], .pst-scrollable-table-container';
+  var BOXES = "mjx-container, .pst-scrollable-table-container";
 
   function mark(box) {
-    // only a box that scrolls; a few pixels are the overhang of a glyph, not a hidden part
-    // (inline math is left out: MathJax's inline boxes overhang their own width)
+    // only a box that scrolls (inline math does on a phone alone). For a formula the width
+    // is its typeset box's, not the scroll width, which counts the overhang of a slanted
+    // glyph; a few pixels are still rounding, not a hidden part.
     var scrolls = /auto|scroll/.test(getComputedStyle(box).overflowX);
-    var hidden = scrolls ? box.scrollWidth - box.clientWidth : 0;
-    box.classList.toggle("rotors-more-right", hidden > 8 && box.scrollLeft < hidden - 2);
-    box.classList.toggle("rotors-more-left", hidden > 8 && box.scrollLeft > 2);
+    var math = box.tagName === "MJX-CONTAINER" ? box.querySelector("mjx-math") : null;
+    var wide = math ? math.getBoundingClientRect().width : box.scrollWidth;
+    var hidden = scrolls ? wide - box.clientWidth : 0;
+    box.classList.toggle("rotors-more-right", hidden > 4 && box.scrollLeft < hidden - 2);
+    box.classList.toggle("rotors-more-left", hidden > 4 && box.scrollLeft > 2);
   }
 
   function markAll() {

@@ -219,9 +219,12 @@ async (phone) => {
   const wide_tables = !phone ? [] : [...article.querySelectorAll('table')]
       .filter(t => t.scrollWidth > t.parentElement.clientWidth + 1 && !cued(t))
       .map(t => `${where(t)}: ${t.scrollWidth} px in a ${t.parentElement.clientWidth} px column`);
-  const uncued_displays = !phone ? [] : [...article.querySelectorAll('mjx-container[display="true"]')]
-      .filter(el => el.scrollWidth - el.clientWidth > 8 && !cued(el))
-      .map(el => `${where(el)}: ${el.scrollWidth} px in a ${el.clientWidth} px box`);
+  const typeset = el => { const m = el.querySelector('mjx-math');
+      return m ? m.getBoundingClientRect().width : 0; };
+  const uncued_displays = !phone ? [] : [...article.querySelectorAll('mjx-container')]
+      .filter(el => /auto|scroll/.test(getComputedStyle(el).overflowX))
+      .filter(el => typeset(el) - el.clientWidth > 6 && !cued(el))
+      .map(el => `${where(el)}: ${Math.round(typeset(el))} px in a ${el.clientWidth} px box`);
   // search: one field or button on screen (the sidebar's, or the article header's on a phone)
   const shown = el => { const r = el.getBoundingClientRect();
       return r.width > 0 && r.height > 0 && getComputedStyle(el).visibility !== 'hidden'; };
@@ -554,7 +557,7 @@ class PageChecks:
         assert report["scroll_width"] <= report["viewport"], "the page scrolls sideways"
         assert report["overflow"] == []
         assert report["wide_tables"] == [], "tables whose last columns scroll out of sight unseen"
-        assert report["uncued_displays"] == [], "displays that scroll with no sign that they do"
+        assert report["uncued_displays"] == [], "formulas that scroll with no sign that they do"
         assert report["search_buttons"] == 1
         assert visit.screenshot.stat().st_size > 10_000
 
