@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -28,19 +28,22 @@ BLOCK_ROWS = 8192
 Formula = Callable[..., tuple[Any, ...]]
 
 
-class _Operations:
+class _Operations(NamedTuple):
     """The few functions beyond arithmetic that a formula may call, for one kind of operand:
     ``math``'s on Python numbers, numpy's on arrays. copysign is exact in both; on this
     machine the two libraries' atan2, sqrt, sin, cos, exp and log agree to the bit (10^6
     random arguments each, over their whole ranges); ``hypot`` does not, so no formula uses
-    it."""
+    it. (A named tuple: no code of its own that runs at import.)"""
 
-    def __init__(self, **functions: Callable[..., Any]) -> None:
-        self.atan2, self.sqrt = functions["atan2"], functions["sqrt"]
-        self.sin, self.cos = functions["sin"], functions["cos"]
-        self.exp, self.log = functions["exp"], functions["log"]
-        self.where, self.sinc = functions["where"], functions["sinc"]
-        self.copysign = functions["copysign"]
+    atan2: Callable[..., Any]
+    sqrt: Callable[..., Any]
+    sin: Callable[..., Any]
+    cos: Callable[..., Any]
+    exp: Callable[..., Any]
+    log: Callable[..., Any]
+    where: Callable[..., Any]
+    sinc: Callable[..., Any]
+    copysign: Callable[..., Any]
 
 
 def _array_sinc(x: FloatArray) -> FloatArray:
