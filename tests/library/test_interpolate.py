@@ -597,3 +597,15 @@ def test_a_chord_beyond_float64_is_refused_without_a_warning(f):
             f(p, q, t)
     with pytest.raises(ValueError, match="overflows float64"):
         f([1e308, 0, 0, 0], [-1e308, 0, 0, 0], 2.0)
+
+
+def test_slerp_gives_no_negative_zero():
+    """Keys whose components are -0.0 interpolate to +0.0 there (the formula adds 0.0): a -0.0
+    would print as -0 and flip the sign that np.copysign or a canonical form reads."""
+    a = np.array([-0.0, 1.0, 0.0, -0.0])
+    b = np.array([-0.0, 0.0, 1.0, -0.0])
+    for t in (0.0, 0.25, 0.5, 1.0):
+        got = qt.slerp(a, b, t)
+        assert not np.signbit(got).any(), (t, got)
+        batch = qt.slerp(np.stack([a, a]), np.stack([b, b]), t)
+        assert not np.signbit(batch).any(), (t, batch)

@@ -390,7 +390,7 @@ def _angles_formula(axes: tuple[int, ...], intrinsic: bool, band: float) -> _blo
     zero = 1.0 if intrinsic else -1.0
 
     def formula(*components: Any) -> tuple[Any, ...]:
-        ops = _blocks.operations(components[0])
+        ops = _blocks.operations(components[0])  # pragma: no mutate -- one type for all four
         s, qi, qj, qk = (components[n] for n in (0, 1 + i, 1 + j, 1 + k))
         if proper:
             a, b, c, d = s, qi, qj, qk
@@ -402,12 +402,16 @@ def _angles_formula(axes: tuple[int, ...], intrinsic: bool, band: float) -> _blo
         half_diff = ops.where(inner <= _SNAP * outer, zero * total, half_diff)
         total = ops.where(outer <= _SNAP * inner, zero * half_diff, total)
         first, third = _wrap(ops, total - half_diff), _wrap(ops, total + half_diff)
+        # pragma: no mutate start -- a flag, read as nonzero
         near = ops.where((middle <= band) | (middle >= math.pi - band), 1.0, 0.0)
+        # pragma: no mutate end
         if not proper:
             middle = middle - 0.5 * math.pi
             third = eps * third
         ordered = (third, middle, first) if intrinsic else (first, middle, third)
-        return (ordered[0] + 0.0, ordered[1] + 0.0, ordered[2] + 0.0, near)
+        # + 0.0 turns a -0.0 angle into 0.0; the middle angle is never -0.0 (2 atan2 of a
+        # length is >= 0, and x - pi/2 rounds to +0.0 where it is zero)
+        return (ordered[0] + 0.0, ordered[1], ordered[2] + 0.0, near)
 
     return formula
 
