@@ -145,8 +145,9 @@ def test_every_figure_is_drawn(pdf):
                 if low < 0 or any(low < y1 and y0 < high for y0, y1, _ in words):
                     continue
                 region = image.convert("L").crop((0, int(low), image.width, int(high)))
-                dark = sum(region.histogram()[:200])  # pixels darker than light grey
-                drawn = drawn or dark > 0.01 * region.width * region.height
+                # pixels with any ink: a figure of faint lines (a sphere's wireframe) is drawn too
+                inked = sum(region.histogram()[:240])
+                drawn = drawn or inked > 0.01 * region.width * region.height
         assert drawn, f"{label}: no figure drawn above its caption"
 
 

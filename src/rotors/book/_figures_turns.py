@@ -339,7 +339,7 @@ def nose_paths(keys: ArrayLike, samples_per_segment: int = 30) -> Figure:
     # a sparse, faint sphere: the paths and the names of the keys read over it
     u, w = np.mgrid[0 : 2 * np.pi : 25j, 0 : np.pi : 13j]
     ax.plot_wireframe(np.cos(u) * np.sin(w), np.sin(u) * np.sin(w), np.cos(w), color="0.72",
-                      lw=0.35, alpha=0.45)
+                      lw=0.4, alpha=0.6)
     nose = lambda r: quaternion.to_matrix(r)[..., :, 0]  # noqa: E731 - one line, one use
     ax.plot(
         *nose(piecewise).T,
