@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import re
 import shutil
 import subprocess
@@ -127,33 +128,38 @@ def test_no_page_loads_anything_remote(book):
         assert not re.search(r"(@import|url\()\s*['\"]?(https?:)?//", text), css.name
 
 
+@functools.lru_cache(maxsize=1)
+def parsed_pages(html: Path) -> dict[str, object]:
+    """Every built page, parsed once for the tests that read the page's text."""
+    from bs4 import BeautifulSoup
+
+    return {str(page.relative_to(html)): BeautifulSoup(page.read_text(encoding="utf-8"),
+                                                        "html.parser")
+            for page in sorted(html.rglob("*.html"))}
+
+
 def test_no_link_or_reference_shows_raw_tex(book):
     """A cross-reference takes its text from the heading it names, and a bibliography entry
     from the .bib file: TeX in either (a heading with math, \\emph in a field) would show as
     raw backslashes, since neither is typeset."""
-    from bs4 import BeautifulSoup
-
     raw = []
-    for page in sorted(book.html.rglob("*.html")):
-        soup = BeautifulSoup(page.read_text(encoding="utf-8"), "html.parser")
+    for page, soup in parsed_pages(book.html).items():
         for node in soup.select("a.reference span.std-ref, div.citation, dl.citation"):
             text = node.get_text(" ", strip=True)
             if re.search(r"\\[A-Za-z]+", text):
-                raw.append(f"{page.relative_to(book.html)}: {text[:80]}")
+                raw.append(f"{page}: {text[:80]}")
     assert raw == []
 
 
 def test_no_reference_repeats_the_word_before_it(book):
     """A reference to an exercise, a theorem or a figure renders with its own word ("Exercise
     6.5"): prose that names the kind first reads "exercise Exercise 6.5"."""
-    from bs4 import BeautifulSoup
-
     doubled = []
-    for page in sorted(book.html.rglob("*.html")):
-        text = BeautifulSoup(page.read_text(encoding="utf-8"), "html.parser").get_text(" ")
+    for page, soup in parsed_pages(book.html).items():
+        text = soup.get_text(" ")
         for m in re.finditer(r"\b(exercise|theorem|corollary|figure|fig\.|section|chapter|"
                              r"table|equation)\s+\1(?=\s)", text, re.IGNORECASE):
-            doubled.append(f"{page.relative_to(book.html)}: ...{text[m.start() - 30:m.end() + 8]}")
+            doubled.append(f"{page}: ...{text[m.start() - 30:m.end() + 8]}")
     assert doubled == []
 
 

@@ -403,6 +403,19 @@ def body(
     return traces
 
 
+def _camera(eye: np.ndarray, aim: np.ndarray | None = None, limit: float = 1.0,
+            up: np.ndarray | None = None) -> dict:
+    """A plotly camera at ``eye`` (in units of the box) looking at the scene point ``aim``
+    (plotly's centre is in units of the box, which spans -0.5 to 0.5 for a range of
+    ``-limit`` to ``limit``), with ``up`` on the screen's vertical."""
+    camera = {"eye": dict(zip("xyz", np.asarray(eye, dtype=float).tolist()))}
+    if aim is not None:
+        camera["center"] = dict(zip("xyz", (np.asarray(aim) / (2.0 * limit)).tolist()))
+    if up is not None:
+        camera["up"] = dict(zip("xyz", np.asarray(up, dtype=float).tolist()))
+    return camera
+
+
 def _layout(limit: float | Sequence[float], camera: dict | None, title: str | None) -> dict:
     limits = np.broadcast_to(np.asarray(limit, dtype=float), (3,))
     # no grid (WebGL draws its lines opaque, too bright on the dark page): the box's three
@@ -645,16 +658,12 @@ def split_scene(v: ArrayLike, axis: ArrayLike, angle: float) -> Scene:
     }
     # The camera looks down on the plane across u (u up), from the side away from the middle of
     # the arc, so that the circle opens up and neither v-perpendicular nor its turned copy
-    # points at the viewer; it aims at the middle of v-parallel (plotly's centre is in units
-    # of the box, which spans -0.5 to 0.5).
+    # points at the viewer; it aims at the middle of v-parallel.
     middle = perpendicular / radius + turned_perp / radius
     if np.linalg.norm(middle) < 1e-9:  # a half turn: the arc's middle is across both
         middle = np.cross(k, perpendicular) / radius
     middle = middle / np.linalg.norm(middle)
-    eye = -1.05 * middle + 0.95 * k
-    centre = 0.5 * parallel / (2.0 * limit)
-    camera = {"eye": dict(zip("xyz", eye.tolist())), "center": dict(zip("xyz", centre.tolist())),
-              "up": dict(zip("xyz", k.tolist()))}
+    camera = _camera(-1.05 * middle + 0.95 * k, 0.5 * parallel, limit, up=k)
     return scene(traces, alt, limit=limit, camera=camera, data=data)
 
 
@@ -768,11 +777,7 @@ def sandwich_scene(
     data = {"theta": theta, "q": q, "left": left, "sandwich": sandwich, "v": vec, "k": k}
     # looking down on the plane across u (u up), from the side, so that v-perpendicular and
     # the bar of the real part stand left and right; aimed at the middle of v-parallel
-    # (plotly's centre is in units of the box, which spans -0.5 to 0.5)
-    eye = -1.1 * np.cross(k, side) + 0.85 * k
-    centre = 0.5 * parallel / (2.0 * limit)
-    camera = {"eye": dict(zip("xyz", eye.tolist())), "center": dict(zip("xyz", centre.tolist())),
-              "up": dict(zip("xyz", k.tolist()))}
+    camera = _camera(-1.1 * np.cross(k, side) + 0.85 * k, 0.5 * parallel, limit, up=k)
     return scene(
         steps_[opening][1] if 0 <= opening < steps else steps_[0][1],
         alt,
@@ -1094,6 +1099,5 @@ def slerp_scene(
     level = towards * np.array([1.0, 1.0, 0.0])
     if np.linalg.norm(level) > 1e-6:
         towards = towards + 0.8 * level / np.linalg.norm(level)
-    eye = 1.55 * towards / np.linalg.norm(towards)
-    camera = {"eye": dict(zip("xyz", eye.tolist()))}
+    camera = _camera(1.55 * towards / np.linalg.norm(towards))
     return scene(traces, alt, limit=1.4, camera=camera, data=data)
