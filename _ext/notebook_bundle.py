@@ -13,6 +13,7 @@ repository: a build rebuilds it only when the package's files changed.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import os
 import shutil
@@ -33,6 +34,14 @@ FOLDER = "rotors-notebooks"
 PACKAGE_FILES = ("pyproject.toml", "LICENSE", "src")
 #: Besides the notebooks' own imports: the extras the note names, and JupyterLab to open them.
 RUNNER = ("jupyterlab",)
+
+
+@functools.cache
+def modules_by_distribution() -> dict[str, list[str]]:
+    """The installed distributions that provide each top-level module. Scanning every
+    installed file takes about a second, and the environment does not change during a build,
+    so it is scanned once (the pages' exports would scan it once each)."""
+    return dict(packages_distributions())
 
 
 def package_digest(root: Path) -> str:
@@ -109,7 +118,7 @@ def package_requirements(root: Path, extra: str) -> list[Requirement]:
 def extra_modules(root: Path, extra: str = "book") -> list[str]:
     """The top-level modules of what the package's ``extra`` installs (``matplotlib``, ``PIL``,
     ...), as installed here: what a notebook needs beyond the modules it imports itself."""
-    by_module = packages_distributions()
+    by_module = modules_by_distribution()
     modules: list[str] = []
     for requirement in package_requirements(root, extra):
         name = canonicalize_name(requirement.name)
@@ -156,7 +165,7 @@ def closure(roots: list[Requirement]) -> list[str]:
 def bundle_requirements(root: Path, modules: list[str]) -> list[str]:
     """The pinned lines (from ``requirements.txt``) of what the notebooks need: the modules
     they import, the package's ``book`` extra and JupyterLab, with all their dependencies."""
-    by_module = packages_distributions()
+    by_module = modules_by_distribution()
     roots = package_requirements(root, "book") + [Requirement(name) for name in RUNNER]
     package = canonicalize_name("rotors")
     for module in modules:

@@ -65,8 +65,11 @@ def operations(x: object) -> _Operations:
 
 
 def broadcast_rows(arrays: tuple[FloatArray, ...],
-                   names: str) -> tuple[tuple[int, ...], list[FloatArray]]:
+                   names: str = "") -> tuple[tuple[int, ...], list[FloatArray]]:
     """Broadcast the leading axes of ``arrays`` together and flatten each to C-contiguous rows.
+
+    ``names`` names the arrays in the message when their shapes do not broadcast (so one
+    array needs none).
 
     Returns the common leading shape and, for each array of shape (..., w), an (n, w) array
     (a view of the input when it already has the full shape and is contiguous, else a copy).

@@ -54,7 +54,7 @@ def describe(x: object, arr: NDArray[Any] | None = None) -> str:
     """
     short = _SHORT.repr(x)
     try:
-        raw = np.asarray(x) if arr is None else arr
+        raw = np.asarray(x) if arr is None else arr  # pragma: no mutate -- arr is that
     except ValueError:  # a ragged list: no shape to give
         return short if len(short) <= 80 else f"a ragged {type(x).__name__}"
     if raw.size <= _SHOWN_SIZE and len(short) <= 80:
@@ -303,12 +303,6 @@ def batch_shape(*shapes: tuple[int, ...], names: str) -> tuple[int, ...]:
     except ValueError as exc:
         pretty = ", ".join(str(s) for s in shapes)
         raise ValueError(f"the leading shapes of {names} do not broadcast: {pretty}") from exc
-
-
-def broadcast(arr: FloatArray, shape: tuple[int, ...]) -> FloatArray:
-    """Return ``np.broadcast_to(arr, shape)``, or ``arr`` itself (a fresh array of the caller's)
-    when it has that shape already: the call costs more than the rest of a single element's work."""
-    return arr if arr.shape == shape else np.broadcast_to(arr, shape)
 
 
 def canonical_rows(q: FloatArray) -> FloatArray:

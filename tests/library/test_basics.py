@@ -36,10 +36,16 @@ def test_identity_is_scipy_identity(shape, expected):
     np.testing.assert_array_equal(flat, Rotation.identity(len(flat)).as_quat(scalar_first=True))
 
 
-@pytest.mark.parametrize("shape", [-1, (2, -3), 1.5, "3", (2, None)])
-def test_identity_and_random_refuse_bad_shapes(shape):
+@pytest.mark.parametrize("shape, message", [
+    (-1, r"^shape must not have negative sizes, got \(-1,\)$"),
+    ((2, -3), r"^shape must not have negative sizes, got \(2, -3\)$"),
+    (1.5, r"^shape must be an int or a tuple of ints, got 1\.5$"),
+    ("3", r"^shape must be an int or a tuple of ints, got '3'$"),
+    ((2, None), r"^shape must be an int or a tuple of ints, got \(2, None\)$"),
+])
+def test_identity_and_random_refuse_bad_shapes(shape, message):
     for call in (qt.identity, qt.random):
-        with pytest.raises(ValueError, match="^shape must"):
+        with pytest.raises(ValueError, match=message):
             call(shape)
 
 
@@ -65,6 +71,19 @@ def test_random_rotations_send_a_vector_uniformly_over_the_sphere():
     angles = np.random.default_rng(2).uniform(-np.pi, np.pi, (20_000, 3))
     naive = Rotation.from_euler("zyx", angles).apply([1, 0, 0])
     assert stats.kstest(naive[:, 2], stats.uniform(-1, 2).cdf).pvalue < 1e-6
+
+
+def test_random_quaternions_are_uniform_on_the_sphere_of_quaternions():
+    # On the unit 3-sphere, the phase of each pair of components, atan2(x, s) and atan2(z, y),
+    # is uniform; the canonical sign (q or -q) turns a pair by pi, so modulo pi it still is.
+    q = qt.random(20_000, rng=4)
+    for i, j in [(0, 1), (2, 3), (0, 2), (1, 3)]:
+        phase = np.mod(np.arctan2(q[:, j], q[:, i]), np.pi)
+        assert stats.kstest(phase, stats.uniform(0, np.pi).cdf).pvalue > 1e-3, (i, j)
+    # the test can fail: the phases of normalised uniform cube points are not uniform
+    cube = np.random.default_rng(4).uniform(-1, 1, (20_000, 4))
+    phase = np.mod(np.arctan2(cube[:, 1], cube[:, 0]), np.pi)
+    assert stats.kstest(phase, stats.uniform(0, np.pi).cdf).pvalue < 1e-6
 
 
 def test_random_is_unit_canonical_seeded_and_shaped():
@@ -146,6 +165,22 @@ def test_same_rotation_up_to_sign_broadcasts_and_refuses_bad_input():
     for bad in (-1e-3, np.nan, [1e-3, 1e-3]):
         with pytest.raises(ValueError, match="^atol "):
             qt.same_rotation(q, q, atol=bad)
+    for degrees, measure in [(False, "radians"), (True, "degrees")]:
+        with pytest.raises(ValueError, match=rf"^atol must be one number >= 0 \({measure}\), "
+                                             r"got -0\.5$"):
+            qt.same_rotation(q, q, atol=-0.5, degrees=degrees)
+
+
+def test_same_rotation_with_no_tolerance_is_exact_equality_up_to_sign():
+    q = np.array([0.5, 0.5, -0.5, 0.5])
+    assert qt.same_rotation(q, -q, atol=0.0)
+    assert qt.same_rotation(q, 2.0 * q, atol=0.0)  # the length is not part of the rotation
+    assert not qt.same_rotation(q, qt.from_axis_angle([1.0, 0.0, 0.0], 1e-6) * 1.0, atol=0.0)
+    # a turn of exactly the tolerance counts, one just beyond does not
+    r = qt.from_axis_angle([0.0, 0.0, 1.0], 0.25)
+    angle = float(qt.angle_between(qt.identity(), r))
+    assert qt.same_rotation(qt.identity(), r, atol=angle)
+    assert not qt.same_rotation(qt.identity(), r, atol=np.nextafter(angle, 0.0))
 
 
 @pytest.mark.parametrize("rng", ["x" * 100_000, -1, 1.5, [1.5]])
@@ -154,6 +189,12 @@ def test_a_bad_rng_is_a_short_value_error_that_names_it(rng):
     with pytest.raises(ValueError, match="^rng must be a numpy.random.Generator") as caught:
         qt.random(3, rng=rng)
     assert len(str(caught.value)) < 200
+
+
+def test_a_bad_rng_is_shown_in_the_message():
+    with pytest.raises(ValueError, match=r"^rng must be a numpy.random.Generator, a seed \(an int "
+                                         r">= 0\) or None, got 'seed'$"):
+        qt.random(3, rng="seed")
 
 
 def test_same_rotation_takes_its_tolerance_in_degrees():

@@ -361,6 +361,20 @@ def test_a_small_bad_input_is_still_shown_as_given():
         qt.from_euler("x" * 100_000, [0.0, 0.0, 0.0])
 
 
+@pytest.mark.parametrize("x, expected", [
+    ([1.0] * 8, "[1.0, 1.0, 1.0, 1.0, 1.0, 1.0, ...]"),  # up to 8 entries: shown (reprlib's form)
+    ([1.0] * 9, "float64 numbers of shape (9,)"),
+    (["a" * 36, "b" * 36], repr(["a" * 36, "b" * 36])),  # 80 characters: shown
+    (["a" * 36, "b" * 37], "strings of shape (2,)"),  # 81: described
+    ([[1], [1, 2]], "[[1], [1, 2]]"),  # ragged, short: shown
+    ([["x" * 30, "x" * 30], "y" * 6], repr([["x" * 30, "x" * 30], "y" * 6])),  # ragged, 80
+    ([["x" * 30, "x" * 30], "y" * 7], "a ragged list"),  # ragged, 81 characters
+    ((["x" * 30, "x" * 30], "y" * 7), "a ragged tuple"),
+])
+def test_describe_shows_small_inputs_and_names_large_ones_by_kind_and_shape(x, expected):
+    assert _checks.describe(x) == expected
+
+
 # --- a ragged list names the argument ---------------------------------------------------------
 
 RAGGED_MESSAGE = "{} is a ragged list: its nested sequences have different lengths, so it is no array of numbers"

@@ -69,6 +69,23 @@ def test_mean_maximises_the_summed_squared_dot_products():
     assert np.all(np.sum((trials @ q.T) ** 2, axis=-1) <= best)
 
 
+def test_mean_does_not_depend_on_the_lengths_of_the_quaternions():
+    # rows whose squares under- or overflow are scaled first (the components stay normal
+    # floats, so every row keeps its digits)
+    q = qt.random(6, rng=RNG)
+    lengths = np.array([1e-300, 1e-170, 1e-150, 1.0, 1e150, 1e300])
+    w = np.array([1.0, 2.0, 0.5, 1.0, 3.0, 1.5])
+    expected = qt.mean(q, weights=w)
+    scaled = qt.mean(q * lengths[:, None], weights=w)
+    assert up_to_sign(scaled, expected) < 1e-15
+    # each row alone as long as any other: the same as a unit row
+    for k in range(6):
+        alone = q.copy()
+        alone[k] *= lengths[(k + 2) % 6]
+        assert up_to_sign(qt.mean(alone, weights=w), expected) < 1e-15
+    assert not np.shares_memory(scaled, q)
+
+
 def test_mean_batches():
     q = qt.random((3, 10), rng=RNG)
     w = RNG.uniform(0.0, 1.0, size=(3, 10))
@@ -86,7 +103,9 @@ def test_mean_batches():
     ([[1.0, 0, 0, np.nan]], None, r"^q contains NaN or infinity( \(first at .+\))?$"),
     ([[1.0, 0, 0, 0]] * 2, [1.0, -1.0], r"^weights must not be negative$"),
     ([[1.0, 0, 0, 0]] * 2, [0.0, 0.0], r"^weights must not all be zero$"),
-    ([[1.0, 0, 0, 0]] * 2, [1.0, 1.0, 1.0], r"^weights must have the shape \(2,\)"),
+    ([[1.0, 0, 0, 0]] * 2, [1.0, 1.0, 1.0],
+     r"^weights must have the shape \(2,\) of the rotations q \(or broadcast to it\), got shape "
+     r"\(3,\)$"),
     ([[1.0, 0, 0, 0]] * 2, [1.0, np.inf], r"^weights contains NaN or infinity( \(first at .+\))?$"),
 ])
 def test_mean_refuses_bad_input(q, weights, message):
@@ -233,10 +252,14 @@ def test_fitting_never_modifies_inputs():
     ([1.0, 0.0, 0.0], [1.0, 0.0, 0.0], None, r"^a must have shape \(\.\.\., n, 3\) with n >= 1"),
     (np.zeros((0, 3)), np.zeros((0, 3)), None, r"^a must have shape \(\.\.\., n, 3\)"),
     (np.eye(3), np.eye(2), None, r"^b must have shape \(\.\.\., 3\)"),
+    (np.eye(2), np.eye(3), None, r"^a must have shape \(\.\.\., 3\), got shape \(2, 2\)$"),
+    (np.eye(3), [1.0, 0.0, 0.0], None, r"^b must have shape \(\.\.\., n, 3\) with n >= 1 pairs"),
+    (np.eye(3) + np.inf, np.eye(3), None, r"^a contains NaN or infinity( \(first at .+\))?$"),
     (np.eye(3), np.eye(3)[:2], None, r"^the leading shapes of a and b do not broadcast"),
     (np.eye(3), np.eye(3), [1.0, 1.0], r"^weights must have the shape \(3,\) of the pairs"),
     (np.eye(3), np.eye(3), [1.0, -1.0, 1.0], r"^weights must not be negative$"),
     (np.eye(3), np.eye(3), [0.0, 0.0, 0.0], r"^weights must not all be zero$"),
+    ([np.eye(3)] * 2, np.eye(3), [[1.0, 0.0, 0.0], [0.0, 0.0, 0.0]], r"^weights must not all be zero$"),
     ([[0.0, 0.0, 0.0]], [[1.0, 0.0, 0.0]], None, r"^a is the zero vector"),
     (np.eye(3), np.eye(3) * np.nan, None, r"^b contains NaN or infinity( \(first at .+\))?$"),
 ])
@@ -270,3 +293,25 @@ def test_align_vectors_does_not_depend_on_the_scale_of_the_vectors(scale_a, scal
     np.testing.assert_allclose(batch, [expected, expected], rtol=0, atol=1e-14)
     got_w = qt.align_vectors(a, b, weights=np.full(4, scale_a))
     np.testing.assert_allclose(got_w, expected, rtol=0, atol=1e-14)
+
+
+def test_each_problem_of_a_batch_is_scaled_alone():
+    # vectors and weights near the ends of float64 are scaled problem by problem: a problem
+    # of huge vectors beside one of tiny vectors (or weights) gives what each gives alone
+    q = qt.from_axis_angle([1.0, 2.0, 2.0], 2.5)
+    a = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 1.0]])
+    b = qt.rotate(q, a)
+    for scales in ([1e300, 1e-300], [1e-300, 1.0]):
+        batch_a = np.stack([a * scales[0], a * scales[1]])
+        batch_b = np.stack([b * scales[0], b * scales[1]])
+        fitted = qt.align_vectors(batch_a, batch_b)
+        for k in range(2):
+            np.testing.assert_array_equal(fitted[k], qt.align_vectors(batch_a[k], batch_b[k]))
+            assert qt.same_rotation(fitted[k], q, atol=1e-12)
+        w = np.array([[1.0, 2.0, 4.0]]) * np.array(scales)[:, None]
+        r = qt.from_axis_angle([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]],
+                               [0.2, 0.4, 0.3])
+        means = qt.mean(np.stack([r, r]), weights=w)
+        for k in range(2):
+            np.testing.assert_array_equal(means[k], qt.mean(r, weights=w[k]))
+        np.testing.assert_allclose(means[0], means[1], rtol=0, atol=1e-15)

@@ -583,7 +583,9 @@ def test_slerp_refuses_a_t_so_large_that_t_omega_overflows(t):
     # sin(t * Omega) of an infinite t * Omega once returned NaN quaternions silently.
     p, q = np.array([0.5, 0.1, -0.2, 0.3]), np.array([1.0, 2.0, 3.0, 4.0])
     for q0, q1 in [(p, q), (np.stack([p, p]), q), (p.tolist(), q.tolist())]:
-        with pytest.raises(ValueError, match=r"^slerp\(q0, q1, t\) is not finite: t \* Omega"):
+        with pytest.raises(ValueError, match=r"^slerp\(q0, q1, t\) is not finite: t \* Omega "
+                                             r"\(Omega the angle between the ends\) overflows "
+                                             r"float64$"):
             qt.slerp(q0, q1, t)
     qt.slerp(p, q, 1e300)  # t * Omega finite: an extrapolation, not an error
 

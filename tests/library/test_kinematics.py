@@ -129,6 +129,60 @@ def test_constant_rate_is_exact_but_in_rk4_and_shapes_broadcast():
     np.testing.assert_array_equal(one, [[1.0, 0.0, 0.0, 0.0]])
 
 
+def textbook_rk4(q0, rate, h, steps, frame):
+    """The classical Runge-Kutta method on q' = M(w(t)) q / 2 in 4x4 matrix form (M the matrix
+    of q -> q [0, w] in the body frame, of q -> [0, w] q in the world frame), each step
+    normalised: the reference for integrate's "rk4", written without quaternion products."""
+    def matrix(w):
+        x, y, z = w
+        if frame == "body":
+            return np.array([[0, -x, -y, -z], [x, 0, z, -y], [y, -z, 0, x], [z, y, -x, 0]])
+        return np.array([[0, -x, -y, -z], [x, 0, -z, y], [y, z, 0, -x], [z, -y, x, 0]])
+
+    def f(t, q):
+        return 0.5 * matrix(rate(t)) @ q
+
+    out = [np.asarray(q0, dtype=float)]
+    for k in range(steps):
+        t, q = k * h, out[-1]
+        k1 = f(t, q)
+        k2 = f(t + h / 2, q + h / 2 * k1)
+        k3 = f(t + h / 2, q + h / 2 * k2)
+        k4 = f(t + h, q + h * k3)
+        new = q + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        out.append(new / np.linalg.norm(new))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("frame", ["body", "world"])
+@pytest.mark.parametrize("samples, degree", [(2, 1), (3, 1), (4, 3), (5, 3), (12, 3)])
+def test_rk4_is_the_classical_runge_kutta_step(samples, degree, frame):
+    # The rate at the middle of a step comes from the samples: the cubic through four of
+    # them (exact for a cubic rate), or the mean of the step's ends with fewer than four
+    # samples (exact for a linear rate); with those rates the step is the textbook one.
+    coefficients = np.array([[0.4, -1.0, 0.7], [1.2, 0.5, -0.3], [-0.6, 0.8, 0.2],
+                             [0.3, -0.4, 0.5]])[: degree + 1]
+
+    def rate(t):
+        return sum(c * t**i for i, c in enumerate(coefficients))
+
+    h = 0.3
+    q0 = qt.from_rotvec([0.2, -0.1, 0.4])
+    omega = np.array([rate(k * h) for k in range(samples)])
+    ours = qt.integrate(q0, omega, h, frame=frame, method="rk4")
+    expected = textbook_rk4(q0, rate, h, samples - 1, frame)
+    np.testing.assert_allclose(ours, expected, rtol=0, atol=2e-15)
+
+
+def test_rk4_takes_a_huge_rate_with_a_tiny_step():
+    # The turn of a step, omega * dt, is what matters: 1e308 rad/s for 1e-307 s is a turn of
+    # 10 rad per step, as 1 rad/s for 10 s (its intermediate products once overflowed)
+    axis = np.array([0.6, 0.0, 0.8])
+    huge = qt.integrate(qt.identity(), np.tile(1e308 * axis, (4, 1)), 1e-307)
+    plain = qt.integrate(qt.identity(), np.tile(axis, (4, 1)), 10.0)
+    np.testing.assert_allclose(huge, plain, rtol=0, atol=1e-14)
+
+
 def test_rk4_with_few_samples_and_a_long_run_stays_unit():
     t = np.linspace(0.0, 1.0, 3)
     q = qt.integrate(qt.identity(), rates(t, "body"), 0.5)
@@ -160,7 +214,8 @@ def test_integrate_never_modifies_its_inputs():
     ({"dt": [0.1, 0.1]}, r"^dt must be one positive number"),
     ({"dt": np.inf}, r"^dt contains NaN or infinity( \(first at .+\))?$"),
     ({"frame": "inertial"}, r"^frame must be 'body' or 'world', got 'inertial'$"),
-    ({"method": "euler"}, r"^method must be one of 'exponential', 'trapezoid', 'coning', 'rk4'"),
+    ({"method": "euler"},
+     r"^method must be one of 'exponential', 'trapezoid', 'coning', 'rk4', got 'euler'$"),
 ])
 def test_integrate_refuses_bad_input(kwargs, message):
     args = {"q0": qt.identity(), "omega": np.zeros((4, 3)), "dt": 0.1} | kwargs
@@ -172,10 +227,11 @@ def test_integrate_refuses_bad_input(kwargs, message):
     *[(m, 1e200, 1e200) for m in ("exponential", "trapezoid", "coning", "rk4")],
     *[(m, 1e308, 1.0) for m in ("trapezoid", "coning", "rk4")],  # the sum of two rates
     ("rk4", 1.0, 1.7e308),  # the fourth power of the turn
+    ("rk4", 1e308, 10.0),  # turns beyond float64 in the cubic for the middle rates
 ])
 def test_a_step_beyond_float64_is_refused_by_name(method, omega, dt):
     # Once an overflow RuntimeWarning, then "q contains NaN or infinity" (no argument of
     # integrate is called q) or "the product overflows float64".
-    rates = np.tile([omega, 0.0, 0.0], (3, 1))
+    rates = np.tile([omega, 0.0, 0.0], (5, 1))
     with pytest.raises(ValueError, match=r"^a step of omega \* dt overflows float64$"):
         qt.integrate([1.0, 0.0, 0.0, 0.0], rates, dt, method=method)

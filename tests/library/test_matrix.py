@@ -337,6 +337,12 @@ def test_orthonormalize_refuses_what_has_no_rotation():
     for bad in (-1.0, np.nan, [1e-6, 1e-6], "x"):
         with pytest.raises(ValueError, match=r"^atol "):
             qt.from_matrix(np.eye(3), atol=bad)
+    # in a batch the first matrix without a rotation is named: a singular one (det 0) before
+    # a reflection, after rotations (det exactly 1)
+    batch = np.stack([np.eye(3), np.diag([2.0, 1.0, 0.5]), np.diag([1.0, 0.0, 0.0]),
+                      np.diag([1.0, 1.0, -1.0])])
+    with pytest.raises(ValueError, match=r"^R\[2\] is not a rotation: det\(R\) <= 0"):
+        qt.from_matrix(batch, orthonormalize=True)
 
 
 def test_from_matrix_never_modifies_its_input():

@@ -74,6 +74,23 @@ def test_half_turns_are_unit_vectors_signed_canonically():
     np.testing.assert_array_equal(qt.to_mrp([0.0, 0.0, -1.0, 0.0]), [0.0, 1.0, 0.0])
 
 
+def test_from_mrp_signs_half_turns_canonically():
+    # |p| = 1 gives s = 0: the first nonzero component of the vector part is made positive
+    for p, expected in [([-1.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]),
+                        ([0.0, -1.0, 0.0], [0.0, 0.0, 1.0, 0.0]),
+                        ([0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 1.0])]:
+        np.testing.assert_array_equal(qt.from_mrp(p), expected)
+        np.testing.assert_array_equal(qt.from_mrp([p, [0.1, 0.0, 0.0]])[0], expected)
+
+
+def test_no_negative_zeros():
+    signed_zeros = [[-0.0, -0.0, -0.0], [0.0, -0.0, 0.0]]
+    for p in (signed_zeros[0], signed_zeros):
+        assert not np.signbit(qt.from_mrp(p)).any()
+    for q in ([1.0, -0.0, -0.0, -0.0], [-1.0, 0.0, 0.0, 0.0], [[-2.0, 0.0, -0.0, 0.0]] * 2):
+        assert not np.signbit(qt.to_mrp(q)).any()
+
+
 def test_half_turns_of_any_length_are_unit_vectors():
     # (to_mrp once returned the vector part itself for a half-turn not of unit length)
     np.testing.assert_array_equal(qt.to_mrp([0.0, 0.0, 0.0, 2.0]), [0.0, 0.0, 1.0])
@@ -107,7 +124,9 @@ def test_tiny_and_huge_vectors_keep_their_digits():
     import mpmath
 
     with mpmath.workdps(40):
-        for length in (1e-300, 1e-160, 1e-8, 1e8, 1e160, 1e300):
+        # 1e150: |p|^2 is finite but beyond 2**960, where the shadow's factor would be
+        # subnormal (only s is NaN on the first pass); 1e160: |p|^2 overflows
+        for length in (1e-300, 1e-160, 1e-8, 1e8, 1e150, 1e160, 1e300):
             p = np.array([0.6, 0.0, -0.8]) * length
             q = qt.from_mrp(p)
             n2 = mpmath.mpf(length) ** 2

@@ -10,6 +10,7 @@ assumption mentions, and sides whose denominator is zero wherever the constraint
 
 import re
 
+import numpy as np
 import pytest
 import sympy as sp
 from sympy.algebras.quaternion import Quaternion
@@ -423,6 +424,17 @@ def test_quaternion_keeps_every_component():
     assert (q.a, q.b, q.c, q.d) == (a, 1, 2, 3)
     q = symbolic.quaternion(0, v)
     assert (q.b, q.c, q.d) == tuple(v)
+
+
+@pytest.mark.parametrize("angle", [0.3, 2.0, -1.2, 3.0])
+def test_rodrigues_turns_a_vector_as_scipy_does(angle):
+    from scipy.spatial.transform import Rotation
+
+    axis = np.array([2.0, -1.0, 2.0]) / 3.0
+    vec = np.array([0.5, 1.5, -2.0])  # neither along the axis nor across it
+    turned = symbolic.rodrigues(sp.Matrix(vec), sp.Matrix(axis), sp.Float(angle))
+    expected = Rotation.from_rotvec(angle * axis).apply(vec)
+    np.testing.assert_allclose(np.array(turned, dtype=float).ravel(), expected, rtol=0, atol=1e-14)
 
 
 # --- constants, other functions, and symbols only one side or an assumption mentions -----------------

@@ -101,7 +101,7 @@ def conj(q: ArrayLike) -> FloatArray:
     >>> qt.conj([1.0, 2.0, 3.0, 4.0])
     array([ 1., -2., -3., -4.])
     """
-    shape, rows = _blocks.broadcast_rows((_checks.quaternion(q),), "q")
+    shape, rows = _blocks.broadcast_rows((_checks.quaternion(q),))
     return _blocks.apply(_conjugate, 4, rows)[0].reshape(shape + (4,))
 
 
@@ -177,9 +177,11 @@ def inverse(q: ArrayLike) -> FloatArray:
     array([ 0. ,  0. , -0.5,  0. ])
     """
     arr = _checks.quaternion(q)
+    # pragma: no mutate start -- a shortcut: the bits of the scaled rows below
     norm2 = _normal_norm2(arr)
-    if norm2 is not None:  # q* / |q|^2 directly: the bits of the scaled rows below
+    if norm2 is not None:  # q* / |q|^2 directly
         return (arr * _CONJUGATE + 0.0) / norm2[..., None]
+    # pragma: no mutate end
     mantissa, exponent = _checks.nonzero_quaternion(arr)
     # pragma: no mutate start -- einsum takes any letter
     norm2 = np.einsum("...i,...i->...", mantissa, mantissa)
@@ -494,9 +496,7 @@ def to_matrix(q: ArrayLike) -> FloatArray:
     """
     # checked through the result
     arr = _checks.quaternion(q, check_finite=False)  # pragma: no mutate -- q is the only argument
-    # pragma: no mutate start -- the name is never shown
-    shape, rows = _blocks.broadcast_rows((arr,), "q")
-    # pragma: no mutate end
+    shape, rows = _blocks.broadcast_rows((arr,))
     out = _named(arr, lambda: _evaluate(_matrix, 9, rows[0], kernel=_matrix_into))
     return out.reshape(shape + (3, 3))
 
@@ -602,7 +602,8 @@ def to_axis_angle(q: ArrayLike, degrees: bool = False) -> tuple[FloatArray, Floa
     angle = 2.0 * np.arctan2(length, arr[..., 0])
     safe = np.where(length > 0.0, length, 1.0)  # pragma: no mutate -- any nonzero divisor
     axis = np.where((length > 0.0)[..., None], u / safe[..., None], [1.0, 0.0, 0.0])
-    tiny = (length > 0.0) & (length < 2.0**-1000)  # a subnormal |u| has lost bits: scale u first
+    # a subnormal |u| has lost bits: u scaled first (any bound above that range would do)
+    tiny = (length > 0.0) & (length < 2.0**-1000)  # pragma: no mutate
     if tiny.any():
         axis[tiny] = _checks.unit_rows(_checks.row_scaled(u[tiny])[0])
     return axis, (np.rad2deg(angle) if degrees else angle)[()]

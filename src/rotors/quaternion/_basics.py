@@ -23,6 +23,7 @@ uniform on the sphere.
 
 from __future__ import annotations
 
+import math
 import operator
 from typing import Any
 
@@ -137,7 +138,7 @@ def random(shape: int | tuple[int, ...] = (),
                          f"got {_checks.describe(rng)}") from None
     u1, u2, u3 = generator.random((3,) + dims)
     a, b = np.sqrt(1.0 - u1), np.sqrt(u1)
-    turn2, turn3 = 2.0 * np.pi * u2, 2.0 * np.pi * u3
+    turn2, turn3 = math.tau * u2, math.tau * u3
     q = np.stack([a * np.sin(turn2), a * np.cos(turn2), b * np.sin(turn3), b * np.cos(turn3)],
                  axis=-1)
     return _checks.canonical_rows(q)

@@ -60,7 +60,7 @@ def _davenport(B: FloatArray) -> FloatArray:
     K[..., 0, 0] = sigma
     z = np.stack([B[..., 2, 1] - B[..., 1, 2], B[..., 0, 2] - B[..., 2, 0],
                   B[..., 1, 0] - B[..., 0, 1]], axis=-1)
-    K[..., 0, 1:] = z
+    K[..., 0, 1:] = z  # pragma: no mutate -- eigh reads the lower triangle only
     K[..., 1:, 0] = z
     K[..., 1:, 1:] = B + np.swapaxes(B, -1, -2) - sigma[..., None, None] * np.eye(3)
     return K
@@ -93,9 +93,12 @@ def _tamed(x: FloatArray, axes: tuple[int, ...]) -> FloatArray:
     their products overflow (weights near 1e308 gave inf, hence a wrong eigenvector) or
     underflow to zero (vectors near 1e-200) outside that range. Problems inside it keep
     their bits."""
-    largest = np.max(np.abs(x), axis=axes, keepdims=True) if x.size else np.ones(1)
+    largest = np.max(np.abs(x), axis=axes, keepdims=True)
+    # a shortcut: a problem scaled by a power of two has the same answer
+    # pragma: no mutate start
     if np.all(((largest >= 2.0**-300) & (largest <= 2.0**300)) | (largest == 0.0)):
         return x
+    # pragma: no mutate end
     return np.ldexp(x, -np.frexp(largest)[1])  # (a zero problem stays zero)
 
 
@@ -154,13 +157,13 @@ def mean(q: ArrayLike, weights: ArrayLike | None = None) -> FloatArray:
     w = _weights(weights, arr.shape[:-1], "rotations q")
     # q q^T / |q|^2 is the same for q scaled by any power of two: rows whose square would
     # under- or overflow are scaled first (a zero row is refused, by its index)
-    n2 = np.einsum("...i,...i->...", arr, arr)
-    odd = ~((n2 > 2.0**-960) & (n2 < 2.0**960))
+    n2 = np.einsum("...i,...i->...", arr, arr)  # pragma: no mutate -- einsum letters
+    odd = ~((n2 > 2.0**-960) & (n2 < 2.0**960))  # pragma: no mutate -- both paths exact there
     if odd.any():
         _checks.nonzero_quaternion(arr)
         arr = arr.copy()
         arr[odd] = _checks.row_scaled(arr[odd])[0]
-        n2[odd] = np.einsum("...i,...i->...", arr[odd], arr[odd])
+        n2[odd] = np.einsum("...i,...i->...", arr[odd], arr[odd])  # pragma: no mutate -- letters
     # sum_i w_i q_i q_i^T / |q_i|^2, the normalisation folded into the weights: one BLAS product
     M = np.swapaxes(arr * (w / n2)[..., None], -1, -2) @ arr
     return _dominant(M)
@@ -235,13 +238,16 @@ def from_two_vectors(a: ArrayLike, b: ArrayLike) -> FloatArray:
     h, d = ua + ub, ua - ub  # |h| = 2 cos(theta / 2), |d| = 2 sin(theta / 2)
     cross = np.cross(ua, h)  # = a x b, without the cancellation of a x b near b = -a
     length = _checks.lengths(cross)
-    axis = cross / np.where(length > 0.0, length, 1.0)[..., None]
+    # (any divisor of a zero cross gives the zero axis)
+    axis = cross / np.where(length > 0.0, length, 1.0)[..., None]  # pragma: no mutate
     # No axis: b along a (a turn by 0, or by a rounding error), or exactly opposite to it.
-    opposite = (length == 0.0) & (_checks.lengths(h) < _checks.lengths(d))
+    # (|h| = 2, |d| = 0 or the reverse: never equal)
+    opposite = (length == 0.0) & (_checks.lengths(h) < _checks.lengths(d))  # pragma: no mutate
     if opposite.any():
         side = ua[opposite]
         e = np.zeros_like(side)
-        e[np.arange(len(side)), np.argmin(np.abs(side), axis=-1)] = 1.0
+        # (side is 2-D; any length of e gives the same unit axis)
+        e[np.arange(len(side)), np.argmin(np.abs(side), axis=-1)] = 1.0  # pragma: no mutate
         axis[opposite] = _checks.unit_rows(np.cross(side, e))
     q = np.concatenate([_checks.lengths(h)[..., None], axis * _checks.lengths(d)[..., None]],
                        axis=-1)

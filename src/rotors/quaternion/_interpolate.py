@@ -82,7 +82,7 @@ def exp(q: ArrayLike) -> FloatArray:
     array([2.71828183, 0.        , 0.        , 0.        ])
     """
     arr = _checks.quaternion(q)  # finite: a real part of -inf would give a finite 0
-    shape, rows = _blocks.broadcast_rows((arr,), "q")
+    shape, rows = _blocks.broadcast_rows((arr,))
     out, finite = _blocks.apply(_exp, 4, rows)
     if not (finite or np.isfinite(out).all()):  # |u|^2 or e^s beyond float64
         with np.errstate(invalid="ignore"):  # row sums by BLAS: non-finite where a row is
@@ -156,7 +156,7 @@ def log(q: ArrayLike) -> FloatArray:
     array([0.        , 3.14159265, 0.        , 0.        ])
     """
     arr = _checks.quaternion(q, check_finite=False)  # NaN or inf: refused through the result
-    shape, rows = _blocks.broadcast_rows((arr,), "q")
+    shape, rows = _blocks.broadcast_rows((arr,))
     out, finite = _blocks.apply(_log, 4, rows)
     if not finite:  # rows whose squares under- or overflow (or a zero, NaN or inf)
         bad = np.isnan(out[:, 0])

@@ -74,20 +74,22 @@ def _body_steps(w: FloatArray, dt: float, method: str) -> FloatArray:
     """Return the n - 1 unit step quaternions of the body-frame scheme ``method``."""
     start, end = w[:-1], w[1:]
     if method == "rk4":
-        # k_i = q A_i with A_1 = W_1, A_2 = (1 + h/2 A_1) W_2, A_3 = (1 + h/2 A_2) W_2,
-        # A_4 = (1 + h A_3) W_3 (W = [0, w/2] at the start, middle and end), so that
-        # q_{k+1} = q_k (1 + h/6 (A_1 + 2 A_2 + 2 A_3 + A_4)).
+        # The classical Runge-Kutta step of q' = q W(t), W = [0, w/2], written in the turns
+        # B = h W at the start, middle and end of the step (h = dt), so that no product of a
+        # huge rate and a tiny dt is formed: with K_i = h A_i (k_i = q A_i),
+        # K_1 = B_1, K_2 = (1 + K_1/2) B_2, K_3 = (1 + K_2/2) B_2, K_4 = (1 + K_3) B_3, and
+        # q_{k+1} = q_k (1 + (K_1 + 2 K_2 + 2 K_3 + K_4) / 6), normalised.
         one = np.zeros(start.shape[:-1] + (4,))
         one[..., 0] = 1.0
-        with np.errstate(over="ignore", invalid="ignore"):  # a step beyond float64: below
-            w1, w2, w3 = _pure(0.5 * start), _pure(0.5 * _midpoints(w)), _pure(0.5 * end)
-            a1 = w1
-            a2 = _product(one + 0.5 * dt * a1, w2)
-            a3 = _product(one + 0.5 * dt * a2, w2)
-            a4 = _product(one + dt * a3, w3)
-            step = one + (dt / 6.0) * (a1 + 2.0 * (a2 + a3) + a4)
-            step = step / np.linalg.norm(step, axis=-1, keepdims=True)
-        return _checks.finite_result(step, "a step of omega * dt")
+        with np.errstate(over="ignore", invalid="ignore"):  # a turn beyond float64: below
+            turns = dt * (0.5 * w)  # h w / 2 at every sample
+            b1, b2, b3 = _pure(turns[:-1]), _pure(_midpoints(turns)), _pure(turns[1:])
+            k2 = _product(one + 0.5 * b1, b2)
+            k3 = _product(one + 0.5 * k2, b2)
+            k4 = _product(one + k3, b3)
+            step = one + (b1 + 2.0 * (k2 + k3) + k4) / 6.0
+        step = _checks.finite_result(step, "a step of omega * dt")
+        return _checks.unit_rows(_checks.row_scaled(step)[0])
     with np.errstate(over="ignore", invalid="ignore"):  # a turn beyond float64: reported below
         if method == "exponential":
             phi = dt * start
@@ -99,12 +101,12 @@ def _body_steps(w: FloatArray, dt: float, method: str) -> FloatArray:
 
 
 def _product(p: FloatArray, q: FloatArray) -> FloatArray:
-    """Return :func:`mul` of ``p`` and ``q``, or NaN where it overflows (for the caller to
-    report as the step's fault, not as mul's)."""
+    """Return :func:`mul` of ``p`` and ``q`` (of one shape), or NaN where it overflows (for the
+    caller to report as the step's fault, not as mul's)."""
     try:
         return mul(p, q)
     except ValueError:
-        return np.full(np.broadcast_shapes(p.shape, q.shape), np.nan)
+        return np.full_like(p, np.nan)
 
 
 def _running_products(seq: FloatArray) -> FloatArray:
@@ -116,8 +118,8 @@ def _running_products(seq: FloatArray) -> FloatArray:
     """
     out = seq
     gap = 1
-    while gap < len(out):
-        out = np.concatenate([out[:gap], mul(out[:-gap], out[gap:])], axis=0)
+    while gap < len(out):  # pragma: no mutate -- a last pass with gap = len(out) changes nothing
+        out = np.concatenate([out[:gap], mul(out[:-gap], out[gap:])])
         gap *= 2
     return out / np.linalg.norm(out, axis=-1, keepdims=True)
 
@@ -213,6 +215,6 @@ def integrate(q0: ArrayLike, omega: ArrayLike, dt: float, frame: str = "body",
     start = np.broadcast_to(start, (1,) + shape + (4,))
     if frame == "world":  # q* moves in the body frame with rate -omega
         start, w = conj(start), -w
-    seq = np.concatenate([start, _body_steps(w, float(step), method)], axis=0)
+    seq = np.concatenate([start, _body_steps(w, float(step), method)])
     out = _running_products(seq)
     return conj(out) if frame == "world" else out

@@ -68,8 +68,9 @@ def from_mrp(p: ArrayLike) -> FloatArray:
     >>> qt.from_mrp([0.0, 0.0, 1.0])                 # a half-turn
     array([0., 0., 0., 1.])
     """
-    arr = _checks.vector(p, "p", check_finite=False)  # NaN or inf: refused through the result
-    shape, rows = _blocks.broadcast_rows((arr,), "p")
+    # NaN or inf: refused through the result, with the same message
+    arr = _checks.vector(p, "p", check_finite=False)  # pragma: no mutate -- a pass fewer
+    shape, rows = _blocks.broadcast_rows((arr,))
     q, finite = _blocks.apply(_from_mrp, 4, rows)
     if not finite:  # |p|^2 beyond 2**960 (or NaN, inf): p replaced by its shadow first
         bad = np.isnan(q[:, 0])
@@ -95,7 +96,7 @@ def _from_mrp(x: Any, y: Any, z: Any) -> tuple[Any, ...]:
     g = 2.0 * f / denominator
     inside = n2 <= _HIGH  # pragma: no mutate -- both paths exact at the bound
     s = ops.where(inside, (1.0 - m2) / denominator, np.nan)
-    return s + 0.0, x * g + 0.0, y * g + 0.0, z * g + 0.0
+    return s, x * g + 0.0, y * g + 0.0, z * g + 0.0  # (1 - m2 is never -0.0)
 
 
 def to_mrp(q: ArrayLike) -> FloatArray:
@@ -141,8 +142,9 @@ def to_mrp(q: ArrayLike) -> FloatArray:
     >>> qt.to_mrp(-2.0 * q)   # any length, either sign
     array([0.        , 0.        , 0.41421356])
     """
-    arr = _checks.quaternion(q, check_finite=False)  # NaN or inf: refused through the result
-    shape, rows = _blocks.broadcast_rows((arr,), "q")
+    # NaN or inf: refused through the result, with the same message
+    arr = _checks.quaternion(q, check_finite=False)  # pragma: no mutate -- a pass fewer
+    shape, rows = _blocks.broadcast_rows((arr,))
     out, finite = _blocks.apply(_to_mrp, 3, rows)
     if not finite:  # half-turns, and rows whose squares under- or overflow, zero, NaN or inf
         bad = np.isnan(out[:, 0])
@@ -164,9 +166,12 @@ def _to_mrp(s: Any, x: Any, y: Any, z: Any, given: bool = True) -> tuple[Any, ..
     first = x * factor
     if given:
         inside = (n2 > _LOW) & (n2 < _HIGH)  # pragma: no mutate -- both paths exact at a bound
+        # pragma: no mutate start -- redoing any row gives the same bits
         first = ops.where(inside & (s != 0.0), first, np.nan)
+        # pragma: no mutate end
     return first + 0.0, y * factor + 0.0, z * factor + 0.0
 
 
 def _to_mrp_scaled(s: Any, x: Any, y: Any, z: Any) -> tuple[Any, ...]:
-    return _to_mrp(s, x, y, z, given=False)  # rows scaled by powers of two: no NaN needed
+    # rows scaled by powers of two: no NaN needed
+    return _to_mrp(s, x, y, z, given=False)  # pragma: no mutate -- None reads as False

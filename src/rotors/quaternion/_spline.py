@@ -138,7 +138,7 @@ def squad_controls(keys: ArrayLike) -> tuple[FloatArray, FloatArray]:
     """
     q = _aligned_keys(keys)
     leave, _ = _controls(q, None)  # at equal spacing the controls leaving and reaching agree
-    return q, np.concatenate([leave, q[-1:]], axis=0)
+    return q, np.concatenate([leave, q[-1:]])
 
 
 def squad(keys: ArrayLike, t: ArrayLike, times: ArrayLike | None = None) -> FloatArray:
