@@ -599,6 +599,8 @@ def test_a_chord_beyond_float64_is_refused_without_a_warning(f):
             f(p, q, t)
     with pytest.raises(ValueError, match="overflows float64"):
         f([1e308, 0, 0, 0], [-1e308, 0, 0, 0], 2.0)
+    with pytest.raises(ValueError, match=r"^lerp\(q0, q1, t\) overflows float64$"):
+        f([2.0, 0, 0, 0], [2.0, 0, 0, 0], 1.7e308)  # inf - inf on the way: no warning either
 
 
 def test_slerp_gives_no_negative_zero():

@@ -136,6 +136,9 @@ def test_a_root_of_a_product_splits_off_a_declared_factor():
     assert is_identity(sp.sqrt(x * y), sp.sqrt(x) * sp.sqrt(y), nonnegative=[y]) is True
     assert is_identity(sp.sqrt(x * y), -sp.sqrt(x) * sp.sqrt(y), nonnegative=[x]) is False
     assert is_identity(sp.sqrt(x * y), sp.sqrt(x) * sp.sqrt(y)) is False
+    # the factor split off is kept in the result (not only the rest): one side splits, the
+    # other has none to split
+    assert is_identity(sp.sqrt(x * y) * sp.sqrt(x), x * sp.sqrt(y), nonnegative=[x]) is True
 
 
 def test_only_a_declared_factor_is_split_off_a_root():

@@ -233,10 +233,10 @@ def gram_schmidt(R: ArrayLike) -> FloatArray:
            [0., 1., 0.],
            [0., 0., 1.]])
     """
-    M = _checks.matrices(R, "R")
+    M = _checks.matrices(R)
     # each matrix scaled by a power of two (exact, the same columns' directions), so that the
     # column lengths neither overflow (entries near 1e308 gave zero columns) nor underflow
-    M = _checks.row_scaled(M.reshape(-1, 9))[0].reshape(M.shape)
+    M = _checks.row_scaled(M.reshape(-1, 9))[0].reshape(M.shape)  # pragma: no mutate -- -2 is -1
     a, b = M[..., :, 0], M[..., :, 1]
     na = np.linalg.norm(a, axis=-1, keepdims=True)
     if not np.all(na > 0.0):
@@ -274,7 +274,7 @@ def nearest_rotation(R: ArrayLike) -> FloatArray:
            [0., 1., 0.],
            [0., 0., 1.]])
     """
-    U, _, Vt = np.linalg.svd(_checks.matrices(R, "R"))
+    U, _, Vt = np.linalg.svd(_checks.matrices(R))
     d = np.sign(np.linalg.det(U @ Vt))
     # pragma: no mutate start -- dividing by +-1 is multiplying by it
     return (U * np.stack([np.ones_like(d), np.ones_like(d), d], axis=-1)[..., None, :]) @ Vt

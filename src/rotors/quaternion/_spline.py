@@ -53,8 +53,9 @@ def _aligned_keys(keys: ArrayLike) -> FloatArray:
 
 
 def _segments(count: int, t: ArrayLike,
-              times: ArrayLike | None) -> tuple[IntArray, FloatArray]:
-    """Return, for each ``t``, the segment index i and the fraction h of the way through it.
+              times: ArrayLike | None) -> tuple[IntArray, FloatArray, FloatArray | None]:
+    """Return, for each ``t``, the segment index i and the fraction h of the way through it,
+    and the checked ``times`` (None if None).
 
     Key i is at ``times[i]`` (at i when ``times`` is None); segment i runs from key i to key
     i + 1, and ``t`` at a key starts the next segment (the last key ends the last one).
@@ -66,7 +67,7 @@ def _segments(count: int, t: ArrayLike,
             raise ValueError(f"t must lie in [0, {last}] (one unit per segment between "
                              f"{last + 1} keys)")
         i = np.minimum(np.floor(tt).astype(np.intp), last - 1)
-        return i, tt - i
+        return i, tt - i, None
     knots = _checks.finite(times, "times")
     if knots.shape != (count,):
         raise ValueError(f"times must have shape ({count},), one time a key, got shape "
@@ -76,11 +77,12 @@ def _segments(count: int, t: ArrayLike,
     if np.any((tt < knots[0]) | (tt > knots[-1])):
         raise ValueError(
             f"t must lie in [times[0], times[-1]] = [{knots[0]:g}, {knots[-1]:g}]")
-    i = np.clip(np.searchsorted(knots, tt, side="right") - 1, 0, last - 1)
-    return i, (tt - knots[i]) / (knots[i + 1] - knots[i])
+    # times[i] <= t < times[i + 1] (t >= times[0]: no index below 0)
+    i = np.minimum(np.digitize(tt, knots) - 1, last - 1)
+    return i, (tt - knots[i]) / (knots[i + 1] - knots[i]), knots
 
 
-def _controls(q: FloatArray, times: ArrayLike | None) -> tuple[FloatArray, FloatArray]:
+def _controls(q: FloatArray, times: FloatArray | None) -> tuple[FloatArray, FloatArray]:
     r"""Return squad's control points leaving each key and reaching the next, per segment.
 
     For segment i (keys :math:`q_i, q_{i+1}`, :math:`\Delta_i = t_{i+1} - t_i`,
@@ -92,7 +94,7 @@ def _controls(q: FloatArray, times: ArrayLike | None) -> tuple[FloatArray, Float
     :math:`A_i = B_i = a_i` of :func:`squad_controls`.
     """
     n = len(q)
-    steps = np.ones(n - 1) if times is None else np.diff(_checks.finite(times, "times"))
+    steps = np.ones(n - 1) if times is None else np.diff(times)
     tangent = log(mul(conj(q[:-1]), q[1:]))  # L_i, pure: [0, half the turn of segment i]
     leave, reach = q[:-1].copy(), q[1:].copy()
     if n > 2:  # pragma: no mutate -- the blocks are then empty
@@ -203,8 +205,8 @@ def squad(keys: ArrayLike, t: ArrayLike, times: ArrayLike | None = None) -> Floa
     True
     """
     q = _aligned_keys(keys)
-    i, h = _segments(len(q), t, times)
-    leave, reach = _controls(q, times)
+    i, h, knots = _segments(len(q), t, times)
+    leave, reach = _controls(q, knots)
     # Shoemake's slerps are great circles between the points as given, with no sign choice of
     # their own: a short-path flip, decided afresh at each t, would make the curve jump by
     # nearly a full turn wherever a control point's dot product with the next, or that of the
@@ -260,7 +262,7 @@ def piecewise_slerp(keys: ArrayLike, t: ArrayLike,
     2.0
     """
     q = _aligned_keys(keys)
-    i, h = _segments(len(q), t, times)
+    i, h, _ = _segments(len(q), t, times)
     # aligned keys: already the short path
     # pragma: no mutate start -- short=None is falsy, the same as False
     return _slerp(q[i], q[i + 1], h, short=False)
