@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import ast
 import sys
+import weakref
 from pathlib import Path
 from typing import Any
 from urllib.parse import urljoin
@@ -23,6 +24,12 @@ from notebook_bundle import extra_modules
 
 #: The archive the book offers with every notebook (written by notebook_bundle).
 BUNDLE = "rotors-notebooks.zip"
+
+#: The doctrees the exports have read, per build environment: every page's export looks up
+#: the titles and numbers of the pages it links to, and Sphinx unpickles a page's whole
+#: doctree (figures and animations included) on every request. Read-only, and the pages are
+#: all read before any is written, so one copy a page serves the whole build.
+_DOCTREES: weakref.WeakKeyDictionary[Any, dict[str, Any]] = weakref.WeakKeyDictionary()
 
 
 class SphinxBook:
@@ -74,7 +81,7 @@ class SphinxBook:
         return ""
 
     def doctree(self, docname: str) -> Any:
-        cache = self.__dict__.setdefault("_doctrees", {})
+        cache = _DOCTREES.setdefault(self.env, {})
         if docname not in cache:
             cache[docname] = self.env.get_doctree(docname)
         return cache[docname]

@@ -141,7 +141,7 @@ def normalize(q: ArrayLike) -> FloatArray:
     array([0. , 0. , 0.6, 0.8])
     """
     arr = _checks.quaternion(q)
-    norm2 = _normal_norm2(arr)
+    norm2 = _normal_norm2(arr)  # pragma: no mutate -- a shortcut: the bits of the scaled rows
     if norm2 is None:  # a zero, tiny or huge row: all rows scaled by powers of two first
         return _checks.unit_rows(_checks.nonzero_quaternion(arr)[0])
     return arr / np.sqrt(norm2)[..., None]  # (the bits of the scaled rows: the scale is exact)
@@ -155,7 +155,9 @@ def _normal_norm2(arr: FloatArray) -> FloatArray | None:
     # pragma: no mutate start -- einsum takes any letter
     norm2 = np.einsum("...i,...i->...", arr, arr)
     # pragma: no mutate end
+    # pragma: no mutate start -- a shortcut: where the rows are scaled, the same bits
     return norm2 if ((norm2 >= 2.0**-960) & (norm2 <= 2.0**960)).all() else None
+    # pragma: no mutate end
 
 
 #: The signs of the conjugate [s, -u]; adding 0.0 after them leaves no negative zero.

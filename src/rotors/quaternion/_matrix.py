@@ -184,13 +184,14 @@ def _quaternion_of_matrix(r00: Any, r01: Any, r02: Any, r10: Any, r11: Any, r12:
     r"""Shepperd's row of :math:`4qq^{\mathsf T}` normalised (:math:`\pm q`), the largest
     entry of :math:`|R^{\mathsf T}R - I|` and :math:`\det R`, as a formula of the entries
     (see :mod:`rotors._blocks`)."""
-    ops = _blocks.operations(r00)
+    ops = _blocks.operations(r00)  # pragma: no mutate -- numpy's (for None) take numbers too
     # Orthonormal columns: the six distinct entries of R^T R - I.
     deviation = abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0)
     for entry in (r01 * r01 + r11 * r11 + r21 * r21 - 1.0, r02 * r02 + r12 * r12 + r22 * r22 - 1.0,
                   r00 * r01 + r10 * r11 + r20 * r21, r00 * r02 + r10 * r12 + r20 * r22,
                   r01 * r02 + r11 * r12 + r21 * r22):
-        deviation = ops.where(abs(entry) > deviation, abs(entry), deviation)
+        # (the largest either way)
+        deviation = ops.where(abs(entry) > deviation, abs(entry), deviation)  # pragma: no mutate
     det = (r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20)
            + r02 * (r10 * r21 - r11 * r20))
     trace = r00 + r11 + r22
@@ -199,7 +200,8 @@ def _quaternion_of_matrix(r00: Any, r01: Any, r02: Any, r10: Any, r11: Any, r12:
     d0, d1 = 1.0 + trace, 1.0 + 2.0 * r00 - trace
     d2, d3 = 1.0 + 2.0 * r11 - trace, 1.0 + 2.0 * r22 - trace
     # Shepperd's row, the first of the largest diagonal entries (as np.argmax would choose)
-    first = (d0 >= d1) & (d0 >= d2) & (d0 >= d3)
+    # (at a tie either candidate is as accurate)
+    first = (d0 >= d1) & (d0 >= d2) & (d0 >= d3)  # pragma: no mutate
     second = (d1 >= d2) & (d1 >= d3)
     third = d2 >= d3
     # Column j of the chosen row: entry (row, j) of the symmetric 4 q q^T.

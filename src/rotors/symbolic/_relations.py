@@ -147,6 +147,7 @@ def _poly_remainder(poly: sp.Expr, relations_basis: tuple[sp.Expr, ...],
                     gens: tuple[sp.Expr, ...]) -> sp.Expr | None:
     """(cached: the entries of a matrix share their denominators and, without angles, their
     relations)"""
+    # pragma: no mutate start -- only saves time (a denominator kept as it is is still right)
     try:
         ring = PolyRing(gens, sp.QQ, lex)
         element = ring.from_expr(poly)
@@ -154,6 +155,7 @@ def _poly_remainder(poly: sp.Expr, relations_basis: tuple[sp.Expr, ...],
     except (ValueError, sp.polys.polyerrors.CoercionFailed):
         return None
     return element.rem(basis).as_expr() if basis else element.as_expr()
+    # pragma: no mutate end
 
 
 # cached around the plain function (mutmut mutates only undecorated ones)
