@@ -5,6 +5,7 @@ apart (every line with a legend entry or a name, and every body axis) are compar
 two series with the same line style and marker must differ by a CIELAB distance of at least
 :data:`APART` as seen with normal vision and under simulated deuteranopia and protanopia
 (Machado et al. 2009, severity 1). The vocabulary itself is checked against the dark page.
+The figures' check runs in test_figures.py, on the copy of each figure its other checks share.
 """
 
 from __future__ import annotations
@@ -18,8 +19,6 @@ from matplotlib.lines import Line2D
 
 from rotors import quaternion
 from rotors.book import _style, animations
-
-from .test_figures import EVERY_FIGURE
 
 APART = 12.0  # CIE76 Delta E: two lines told apart at a glance
 VISIONS = ("none", "deuteranopia", "protanopia")
@@ -63,11 +62,6 @@ def clashes(fig) -> list[str]:
                     found.append(f"{a.get_label() or a.get_gid()} {ca} / {b.get_label() or b.get_gid()} "
                                  f"{cb}: {d:.1f} ({vision})")
     return found
-
-
-@pytest.mark.parametrize("name", sorted(EVERY_FIGURE))
-def test_the_series_of_each_figure_stay_apart_for_colour_blind_readers(name):
-    assert clashes(EVERY_FIGURE[name]()) == []
 
 
 Q0 = quaternion.from_euler("ZYX", [0.3, -0.2, 0.4])

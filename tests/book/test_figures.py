@@ -1,5 +1,7 @@
 """The figures draw what the package computes, and what the chapter says they draw."""
 
+import functools
+
 import numpy as np
 import pytest
 from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -238,6 +240,13 @@ def _every_figure():
 
 
 EVERY_FIGURE = _every_figure()
+
+
+@functools.lru_cache(maxsize=None)
+def shared_figure(name: str) -> Figure:
+    """``EVERY_FIGURE[name]()``, drawn once in a test process: the checks of every figure below
+    only read it (and render it on a canvas of their own), so they share one copy."""
+    return EVERY_FIGURE[name]()
 PHONE_COLUMN_PX = 340  # the width of a figure on a 390 px wide phone (as _style measured it)
 SMALLEST_TEXT_PX = 9.0  # the smallest text a figure may show there, in CSS pixels
 
@@ -287,7 +296,7 @@ def drawn_text_boxes(fig) -> list[tuple[str, object]]:
 def test_no_two_texts_of_a_figure_overlap_and_none_leaves_it(name):
     """Tick labels, axis labels, titles, legends and the labels at arrow tips, as drawn: no two
     share a pixel (1 px of their boxes' edges aside), and every one lies on the figure."""
-    fig = EVERY_FIGURE[name]()
+    fig = shared_figure(name)
     drawn = drawn_text_boxes(fig)
     width, height = fig.bbox.width, fig.bbox.height
     for text, box in drawn:
@@ -303,7 +312,7 @@ def test_figure_text_is_legible_on_a_phone(name):
     """The book shows a figure at the column's width: on a phone (340 px) its smallest text,
     scaled down with it, must stay at least 9 px high (the browser test measures the same on
     the built pages)."""
-    fig = EVERY_FIGURE[name]()
+    fig = shared_figure(name)
     FigureCanvasAgg(fig).draw()
     # the SVG's width at 96 CSS px per inch, as saved: cropped to what it draws, 0.1 in round it
     shown = max(fig.get_figwidth(), fig.get_tightbbox(fig.canvas.get_renderer()).width + 0.2)
@@ -327,7 +336,7 @@ def test_figures_are_drawn_on_a_transparent_face_in_ink_for_both_pages(name):
     of at least 2.4:1 against the white page and against the dark one."""
     from rotors.book import _style
 
-    fig = EVERY_FIGURE[name]()
+    fig = shared_figure(name)
     assert to_rgba(fig.get_facecolor())[3] == 0.0
     pages = ("white", _style.DARK_PAGE)
     faint = []
@@ -358,7 +367,7 @@ def test_the_nine_matrix_entries_differ_in_hue_or_in_lightness_and_dash(name):
     its lightness and dash, each colour at least 3:1 against the face."""
     import colorsys
 
-    fig = EVERY_FIGURE[name]()
+    fig = shared_figure(name)
     ax = fig.axes[-1]
     entries = {ln.get_label(): ln for ln in ax.get_lines() if ln.get_label().startswith("$R_")}
     assert len(entries) == 9
@@ -466,12 +475,21 @@ def test_interpolation_speed_axis_starts_at_zero_and_shows_every_curve():
 
 
 @pytest.mark.parametrize("name", sorted(EVERY_FIGURE))
+def test_the_series_of_each_figure_stay_apart_for_colour_blind_readers(name):
+    """The series a reader must tell apart, as test_colours.py defines them and the colour
+    vocabulary promises."""
+    from .test_colours import clashes
+
+    assert clashes(shared_figure(name)) == []
+
+
+@pytest.mark.parametrize("name", sorted(EVERY_FIGURE))
 def test_titles_state_an_idea_not_a_read_out(name):
     """A title says what the picture shows; measured numbers (decimals, exponents) belong to
     the caption, printed by the cell, or to a note on the picture."""
     import re
 
-    fig = EVERY_FIGURE[name]()
+    fig = shared_figure(name)
     titles = [ax.get_title(loc) for ax in fig.axes for loc in ("left", "center", "right")]
     titles += [fig._suptitle.get_text()] if fig._suptitle is not None else []
     read_outs = [t for t in titles if re.search(r"\d\.\d|\d[eE][-+]?\d|err", t)]
