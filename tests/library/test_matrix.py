@@ -337,6 +337,11 @@ def test_orthonormalize_refuses_what_has_no_rotation():
     for bad in (-1.0, np.nan, [1e-6, 1e-6], "x"):
         with pytest.raises(ValueError, match=r"^atol "):
             qt.from_matrix(np.eye(3), atol=bad)
+    with pytest.raises(ValueError, match=r"^atol must be one number >= 0, got \[0\.1, 0\.1\]$"):
+        qt.from_matrix(np.eye(3), atol=[0.1, 0.1])
+    # a singular matrix within a loose tolerance is still refused, by its determinant
+    with pytest.raises(ValueError, match=r"^R is not a rotation: det\(R\) <= 0"):
+        qt.from_matrix(np.diag([1.0, 1.0, 0.0]), atol=10.0)
     # in a batch the first matrix without a rotation is named: a singular one (det 0) before
     # a reflection, after rotations (det exactly 1)
     batch = np.stack([np.eye(3), np.diag([2.0, 1.0, 0.5]), np.diag([1.0, 0.0, 0.0]),
@@ -362,3 +367,17 @@ def test_gram_schmidt_does_not_depend_on_the_scale(scale):
     np.testing.assert_allclose(qt.gram_schmidt(M * scale), expected, rtol=0, atol=1e-15)
     np.testing.assert_allclose(qt.gram_schmidt(np.stack([M * scale, M])), [expected, expected],
                                rtol=0, atol=1e-15)
+
+
+def test_the_tolerance_is_inclusive_and_the_refusal_names_the_matrix_and_its_deviation():
+    # an exact rotation passes atol=0 (deviation 0 <= 0); the refusal names the first matrix
+    # beyond the tolerance, with its own deviation, not another's
+    np.testing.assert_array_equal(qt.from_matrix(np.eye(3), atol=0.0), [1.0, 0.0, 0.0, 0.0])
+    sheared = np.eye(3)
+    sheared[0, 1] = 0.25  # R^T R - I has 0.25 off the diagonal, 0.0625 on it
+    with pytest.raises(ValueError, match=r"^R\[1\] is not a rotation: R\^T R differs from the "
+                                         r"identity by 0\.25 \(atol 0\)"):
+        qt.from_matrix(np.stack([np.eye(3), sheared, sheared]), atol=0.0)
+    reflection = np.diag([1.0, 1.0, -1.0])
+    with pytest.raises(ValueError, match=r"^R\[1\] is not a rotation: det\(R\) <= 0"):
+        qt.from_matrix(np.stack([np.eye(3), reflection]))

@@ -158,9 +158,9 @@ def from_matrix(R: ArrayLike, atol: float = 1e-6, orthonormalize: bool = False) 
     if orthonormalize:
         # each matrix scaled by a power of two (exact) so that its determinant neither
         # overflows nor underflows: the nearest rotation does not depend on the scale
-        mantissa, _ = _checks.row_scaled(arr.reshape(-1, 9))
+        mantissa, _ = _checks.row_scaled(arr.reshape(-1, 9))  # pragma: no mutate -- -2 is -1
         _require_positive_det(mantissa.T, shape)
-        return _dominant(_davenport(mantissa.reshape(shape + (3, 3)))).reshape(shape + (4,))
+        return _dominant(_davenport(mantissa.reshape(shape + (3, 3))))
     # pragma: no mutate start -- any negative size means the rest
     out, _ = _blocks.apply(_quaternion_of_matrix, 6, [arr.reshape(-1, 9)])
     # pragma: no mutate end
