@@ -202,8 +202,8 @@ def _quaternion_of_matrix(r00: Any, r01: Any, r02: Any, r10: Any, r11: Any, r12:
     # Shepperd's row, the first of the largest diagonal entries (as np.argmax would choose)
     # (at a tie either candidate is as accurate)
     first = (d0 >= d1) & (d0 >= d2) & (d0 >= d3)  # pragma: no mutate
-    second = (d1 >= d2) & (d1 >= d3)
-    third = d2 >= d3
+    second = (d1 >= d2) & (d1 >= d3)  # pragma: no mutate -- (ties: as above)
+    third = d2 >= d3  # pragma: no mutate -- (ties: as above)
     # Column j of the chosen row: entry (row, j) of the symmetric 4 q q^T.
     row = [ops.where(first, c0, ops.where(second, c1, ops.where(third, c2, c3)))
            for c0, c1, c2, c3 in ((d0, a, b, c), (a, d1, d, e), (b, d, d2, f), (c, e, f, d3))]
