@@ -430,3 +430,15 @@ def test_a_tiny_middle_angle_keeps_its_relative_precision(beta):
         angles = qt.to_euler(q, "zxz")
     assert angles[1] == pytest.approx(beta, rel=4e-16, abs=0.0)
     assert angles[0] + angles[2] == 0.0
+
+
+@pytest.mark.parametrize("beta", [1e-160, 1e-200, 1e-300])
+def test_a_tiny_middle_angle_from_two_components_keeps_its_relative_precision(beta):
+    # a turn by beta about (cos 0.6, sin 0.6, 0): both components that set the middle angle
+    # of "zxz" are tiny, and both count in their length
+    phi = 0.6
+    q = np.array([math.cos(beta / 2), math.sin(beta / 2) * math.cos(phi),
+                  math.sin(beta / 2) * math.sin(phi), 0.0])
+    with pytest.warns(qt.GimbalLockWarning):
+        angles = qt.to_euler(q, "zxz")
+    assert angles[1] == pytest.approx(beta, rel=4e-16, abs=0.0)

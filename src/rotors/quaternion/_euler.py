@@ -250,7 +250,8 @@ def _length(ops: Any, a: Any, b: Any) -> Any:
     big = 2.0**600
     scaled = ops.sqrt((a * big) * (a * big) + (b * big) * (b * big)) * 2.0**-600
     square = a * a + b * b
-    return ops.where(square < 2.0**-1000, scaled, ops.sqrt(square))
+    # (at the bound both are exact)
+    return ops.where(square < 2.0**-1000, scaled, ops.sqrt(square))  # pragma: no mutate
 
 
 def _wrap(ops: Any, angle: Any) -> Any:
