@@ -235,7 +235,8 @@ def from_euler(seq: str, angles: ArrayLike, degrees: bool = False) -> FloatArray
 
 def _lock_band(lock_atol: float) -> float:
     """Return ``lock_atol`` as a float, raising ValueError unless it is one number >= 0."""
-    if type(lock_atol) is float and 0.0 <= lock_atol < math.inf:  # the common case, at once
+    # the common case, at once (a shortcut: the checks below return the same band)
+    if type(lock_atol) is float and 0.0 <= lock_atol < math.inf:  # pragma: no mutate
         return lock_atol
     band = _checks.finite(lock_atol, "lock_atol")
     if band.ndim != 0 or not band >= 0.0:
