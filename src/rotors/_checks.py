@@ -54,7 +54,7 @@ def describe(x: object, arr: NDArray[Any] | None = None) -> str:
     """
     short = _SHORT.repr(x)
     try:
-        raw = np.asarray(x) if arr is None else arr  # pragma: no mutate -- arr is that
+        raw = np.asarray(x) if arr is None else arr  # pragma: no mutate -- arr is asarray(x)
     except ValueError:  # a ragged list: no shape to give
         return short if len(short) <= 80 else f"a ragged {type(x).__name__}"
     if raw.size <= _SHOWN_SIZE and len(short) <= 80:

@@ -604,8 +604,10 @@ def to_axis_angle(q: ArrayLike, degrees: bool = False) -> tuple[FloatArray, Floa
     angle = 2.0 * np.arctan2(length, arr[..., 0])
     safe = np.where(length > 0.0, length, 1.0)  # pragma: no mutate -- any nonzero divisor
     axis = np.where((length > 0.0)[..., None], u / safe[..., None], [1.0, 0.0, 0.0])
-    # a subnormal |u| has lost bits: u scaled first (any bound above that range would do)
-    tiny = (length > 0.0) & (length < 2.0**-1000)  # pragma: no mutate
+    # a subnormal |u| has lost bits: u scaled first
+    # pragma: no mutate start -- any bound above the subnormal range gives the same axis
+    tiny = (length > 0.0) & (length < 2.0**-1000)
+    # pragma: no mutate end
     if tiny.any():
         axis[tiny] = _checks.unit_rows(_checks.row_scaled(u[tiny])[0])
     return axis, (np.rad2deg(angle) if degrees else angle)[()]

@@ -235,8 +235,10 @@ def from_euler(seq: str, angles: ArrayLike, degrees: bool = False) -> FloatArray
 
 def _lock_band(lock_atol: float) -> float:
     """Return ``lock_atol`` as a float, raising ValueError unless it is one number >= 0."""
-    # the common case, at once (a shortcut: the checks below return the same band)
-    if type(lock_atol) is float and 0.0 <= lock_atol < math.inf:  # pragma: no mutate
+    # pragma: no mutate start -- a shortcut: the checks below return the same band
+    common = type(lock_atol) is float and 0.0 <= lock_atol < math.inf
+    # pragma: no mutate end
+    if common:  # the common case, at once
         return lock_atol
     band = _checks.finite(lock_atol, "lock_atol")
     if band.ndim != 0 or not band >= 0.0:
@@ -251,8 +253,9 @@ def _length(ops: Any, a: Any, b: Any) -> Any:
     big = 2.0**600
     scaled = ops.sqrt((a * big) * (a * big) + (b * big) * (b * big)) * 2.0**-600
     square = a * a + b * b
-    # (at the bound both are exact)
-    return ops.where(square < 2.0**-1000, scaled, ops.sqrt(square))  # pragma: no mutate
+    # pragma: no mutate start -- at the bound both are exact
+    return ops.where(square < 2.0**-1000, scaled, ops.sqrt(square))
+    # pragma: no mutate end
 
 
 def _wrap(ops: Any, angle: Any) -> Any:

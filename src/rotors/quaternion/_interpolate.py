@@ -186,7 +186,7 @@ def _log(s: Any, x: Any, y: Any, z: Any, a: Any = None, b: Any = None, c: Any = 
         a, b, c, m = x, y, z, ops.sqrt(n2)
         angle = ops.atan2(m, s)
         inside = (n2 >= _LOW) & (r2 <= _HIGH)  # pragma: no mutate -- both paths exact at a bound
-        real = ops.where(inside, 0.5 * ops.log(r2), np.nan)  # pragma: no mutate -- (redone alike)
+        real = ops.where(inside, 0.5 * ops.log(r2), np.nan)  # pragma: no mutate -- redone alike
     else:  # a mantissa of q (|q| in [0.5, 2)) and the direction from u scaled apart
         m = ops.sqrt(a * a + b * b + c * c)
         angle = ops.atan2(m * shrink, s)  # shrink <= 1: may underflow, never overflow

@@ -190,8 +190,9 @@ def _quaternion_of_matrix(r00: Any, r01: Any, r02: Any, r10: Any, r11: Any, r12:
     for entry in (r01 * r01 + r11 * r11 + r21 * r21 - 1.0, r02 * r02 + r12 * r12 + r22 * r22 - 1.0,
                   r00 * r01 + r10 * r11 + r20 * r21, r00 * r02 + r10 * r12 + r20 * r22,
                   r01 * r02 + r11 * r12 + r21 * r22):
-        # (the largest either way)
-        deviation = ops.where(abs(entry) > deviation, abs(entry), deviation)  # pragma: no mutate
+        # pragma: no mutate start -- the largest either way
+        deviation = ops.where(abs(entry) > deviation, abs(entry), deviation)
+        # pragma: no mutate end
     det = (r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20)
            + r02 * (r10 * r21 - r11 * r20))
     trace = r00 + r11 + r22
@@ -200,10 +201,11 @@ def _quaternion_of_matrix(r00: Any, r01: Any, r02: Any, r10: Any, r11: Any, r12:
     d0, d1 = 1.0 + trace, 1.0 + 2.0 * r00 - trace
     d2, d3 = 1.0 + 2.0 * r11 - trace, 1.0 + 2.0 * r22 - trace
     # Shepperd's row, the first of the largest diagonal entries (as np.argmax would choose)
-    # (at a tie either candidate is as accurate)
-    first = (d0 >= d1) & (d0 >= d2) & (d0 >= d3)  # pragma: no mutate
-    second = (d1 >= d2) & (d1 >= d3)  # pragma: no mutate -- (ties: as above)
-    third = d2 >= d3  # pragma: no mutate -- (ties: as above)
+    # pragma: no mutate start -- at a tie either candidate is as accurate
+    first = (d0 >= d1) & (d0 >= d2) & (d0 >= d3)
+    second = (d1 >= d2) & (d1 >= d3)
+    third = d2 >= d3
+    # pragma: no mutate end
     # Column j of the chosen row: entry (row, j) of the symmetric 4 q q^T.
     row = [ops.where(first, c0, ops.where(second, c1, ops.where(third, c2, c3)))
            for c0, c1, c2, c3 in ((d0, a, b, c), (a, d1, d, e), (b, d, d2, f), (c, e, f, d3))]
