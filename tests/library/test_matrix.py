@@ -342,6 +342,8 @@ def test_orthonormalize_refuses_what_has_no_rotation():
     # a singular matrix within a loose tolerance is still refused, by its determinant
     with pytest.raises(ValueError, match=r"^R is not a rotation: det\(R\) <= 0"):
         qt.from_matrix(np.diag([1.0, 1.0, 0.0]), atol=10.0)
+    with pytest.raises(ValueError, match=r"^R\[1\] is not a rotation: det\(R\) <= 0"):
+        qt.from_matrix([np.eye(3), np.diag([1.0, 1.0, 0.0])], atol=10.0)
     # in a batch the first matrix without a rotation is named: a singular one (det 0) before
     # a reflection, after rotations (det exactly 1)
     batch = np.stack([np.eye(3), np.diag([2.0, 1.0, 0.5]), np.diag([1.0, 0.0, 0.0]),

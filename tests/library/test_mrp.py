@@ -72,6 +72,10 @@ def test_half_turns_are_unit_vectors_signed_canonically():
     for signed in (k, -k):
         assert np.max(up_to_sign(qt.from_mrp(signed), q)) < 4e-16
     np.testing.assert_array_equal(qt.to_mrp([0.0, 0.0, -1.0, 0.0]), [0.0, 1.0, 0.0])
+    # the first nonzero component of u decides, whichever it is
+    np.testing.assert_array_equal(qt.to_mrp([0.0, -1.0, 0.0, 0.0]), [1.0, 0.0, 0.0])
+    np.testing.assert_array_equal(qt.to_mrp([[0.0, -0.6, 0.8, 0.0], [0.5, 0.0, 0.5, 0.0]])[0],
+                                  [0.6, -0.8, 0.0])
 
 
 def test_from_mrp_signs_half_turns_canonically():

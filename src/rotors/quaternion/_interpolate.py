@@ -375,7 +375,9 @@ def _slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike, *, short: bool) -> FloatA
     are nearly opposite (:math:`\Omega` near :math:`\pi`).
     """
     formula = _cached_slerp_formula(short)
+    # pragma: no mutate start -- the lean path: the general one gives the same bits
     one_a, one_b = _checks.one_scaled_row(q0, 4), _checks.one_scaled_row(q1, 4)
+    # pragma: no mutate end
     if one_a and one_b and isinstance(t, float) and math.isfinite(t):  # one element: lean
         out, finite = _blocks.one(formula, 4, [*one_a[0], *one_b[0], float(t)])
         return out if finite else _beyond_float64(out)

@@ -106,7 +106,7 @@ def _product(p: FloatArray, q: FloatArray) -> FloatArray:
     try:
         return mul(p, q)
     except ValueError:
-        return np.full_like(p, np.nan)
+        return np.full_like(p, np.nan)  # pragma: no mutate -- None is NaN there too
 
 
 def _running_products(seq: FloatArray) -> FloatArray:
