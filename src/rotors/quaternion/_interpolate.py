@@ -379,16 +379,20 @@ def _slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike, *, short: bool) -> FloatA
     one_a, one_b = _checks.one_scaled_row(q0, 4), _checks.one_scaled_row(q1, 4)
     # pragma: no mutate end
     if one_a and one_b and isinstance(t, float) and math.isfinite(t):  # one element: lean
+        # pragma: no mutate start -- any width of an all-NaN result is refused alike
         out, finite = _blocks.one(formula, 4, [*one_a[0], *one_b[0], float(t)])
-        return out if finite else _beyond_float64(out)
+        # pragma: no mutate end
+        return out if finite else _beyond_float64(out)  # pragma: no mutate -- a shortcut, as below
     a, _ = _checks.nonzero_quaternion(q0, "q0")  # rows scaled by powers of two, normalised
     b, _ = _checks.nonzero_quaternion(q1, "q1")  # by the formula
     tt = _checks.finite(t, "t")
     ends = _checks.batch_shape(a.shape[:-1], b.shape[:-1], names="q0 and q1")
     _checks.batch_shape(ends, tt.shape, names="q0, q1 and t")
-    shape, rows = _blocks.broadcast_rows((a, b, tt[..., None]), "q0, q1 and t")
+    shape, rows = _blocks.broadcast_rows((a, b, tt[..., None]))  # (checked above)
     out, finite = _blocks.apply(formula, 4, rows)
+    # pragma: no mutate start -- a shortcut: _beyond_float64 returns out when it is finite
     return (out if finite else _beyond_float64(out)).reshape(shape + (4,))
+    # pragma: no mutate end
 
 
 def _beyond_float64(out: FloatArray) -> FloatArray:
@@ -508,7 +512,7 @@ def _angle_between_radians(p: ArrayLike, q: ArrayLike) -> FloatArray:
     shift = eb - ea
     # (the exponent clipped first: 2**shift itself overflows for a subnormal p and a unit q)
     factor = np.where(np.abs(shift) <= 1, np.ldexp(1.0, np.clip(shift, -1, 1)), 1.0)
-    shape, rows = _blocks.broadcast_rows((a, b, factor[..., None]), "p and q")
+    shape, rows = _blocks.broadcast_rows((a, b, factor[..., None]))  # (checked above)
     return _blocks.apply(_angle_between, 1, rows)[0].reshape(shape)[()]
 
 
