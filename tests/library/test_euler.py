@@ -442,3 +442,19 @@ def test_a_tiny_middle_angle_from_two_components_keeps_its_relative_precision(be
     with pytest.warns(qt.GimbalLockWarning):
         angles = qt.to_euler(q, "zxz")
     assert angles[1] == pytest.approx(beta, rel=4e-16, abs=0.0)
+
+
+@pytest.mark.parametrize("length", [1e-160, 1e-120, 1e120, 1e160])
+def test_the_angles_do_not_depend_on_the_length_of_q(length):
+    # tiny and huge quaternions (|q|^2 beyond 2**-200 or 2**200) are scaled first, alone or in
+    # a batch beside quaternions of unit length
+    q = qt.from_euler("ZYX", [[0.3, -0.2, 0.1], [2.0, 0.7, -1.1]])
+    expected = qt.to_euler(q, "ZYX")
+    np.testing.assert_allclose(qt.to_euler(length * q[0], "ZYX"), expected[0], rtol=0, atol=1e-15)
+    batch = qt.to_euler(np.stack([q[0], length * q[1]]), "ZYX")
+    np.testing.assert_allclose(batch, expected, rtol=0, atol=1e-15)
+
+
+def test_a_bad_lock_atol_is_shown_in_the_message():
+    with pytest.raises(ValueError, match=r"^lock_atol must be one number >= 0, got -0\.5$"):
+        qt.to_euler([1.0, 0.0, 0.0, 0.0], "xyz", lock_atol=-0.5)

@@ -357,13 +357,18 @@ def to_euler(q: ArrayLike, seq: str, degrees: bool = False,
     # The angles do not depend on |q|: rows of a normal length are used as they are, the others
     # (zero, tiny, huge) scaled by a power of two first (exact), which names a zero q.
     if arr.ndim == 1:  # one quaternion: the same test on Python numbers
-        if not 2.0**-200 <= sum(c * c for c in arr.tolist()) <= 2.0**200:
+        # pragma: no mutate start -- the bounds: a row scaled there gives the same bits
+        odd = not 2.0**-200 <= sum(c * c for c in arr.tolist()) <= 2.0**200
+        # pragma: no mutate end
+        if odd:
             arr = _checks.nonzero_quaternion(arr)[0]
     else:
         # pragma: no mutate start -- einsum takes any letter
         length2 = np.einsum("...i,...i->...", arr, arr)
         # pragma: no mutate end
+        # pragma: no mutate start -- the bounds: a row scaled there gives the same bits
         normal = (length2 >= 2.0**-200) & (length2 <= 2.0**200)
+        # pragma: no mutate end
         if not normal.all():
             arr = np.where(normal[..., None], arr, _checks.nonzero_quaternion(arr)[0])
     rows = _checks.canonical_rows(arr)  # q and -q: the same bits
