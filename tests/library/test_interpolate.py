@@ -613,3 +613,14 @@ def test_slerp_gives_no_negative_zero():
         assert not np.signbit(got).any(), (t, got)
         batch = qt.slerp(np.stack([a, a]), np.stack([b, b]), t)
         assert not np.signbit(batch).any(), (t, batch)
+
+
+@pytest.mark.parametrize("angle", [1e-140, 1e-160, 1e-200, 1e-300])
+def test_a_tiny_angle_between_keeps_its_relative_precision(angle):
+    # the vector part of p* (q - p) has squares that underflow: its length is taken of
+    # components scaled by 2**600, alone and in a batch
+    r = qt.from_axis_angle([1.0, 2.0, 2.0], angle)
+    one = qt.identity()
+    assert float(qt.angle_between(one, r)) == pytest.approx(angle, rel=4e-16, abs=0.0)
+    batch = qt.angle_between(np.stack([one, one]), np.stack([r, one]))
+    assert batch[0] == pytest.approx(angle, rel=4e-16, abs=0.0) and batch[1] == 0.0

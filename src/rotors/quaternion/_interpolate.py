@@ -530,7 +530,8 @@ def _angle_between(sa: Any, xa: Any, ya: Any, za: Any, sb: Any, xb: Any, yb: Any
     # largest components straddle a power of two), so that q - p stays exact and small.
     sb, xb, yb, zb = sb * factor, xb * factor, yb * factor, zb * factor
     dot = sa * sb + xa * xb + ya * yb + za * zb
-    sign = ops.where(dot < 0.0, -1.0, 1.0)  # q -+ p: exact for nearly equal rotations
+    # q -+ p: exact for nearly equal rotations
+    sign = ops.where(dot < 0.0, -1.0, 1.0)  # pragma: no mutate -- at dot 0 either sign
     _, wx, wy, wz = _hamilton(*_conjugate(sa, xa, ya, za),
                               sb - sign * sa, xb - sign * xa, yb - sign * ya, zb - sign * za)
     square = wx * wx + wy * wy + wz * wz  # |vec(p* (q -+ p))|^2, by components scaled by 2**600
