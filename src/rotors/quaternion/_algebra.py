@@ -155,7 +155,7 @@ def _normal_norm2(arr: FloatArray) -> FloatArray | None:
     # pragma: no mutate start -- einsum takes any letter
     norm2 = np.einsum("...i,...i->...", arr, arr)
     # pragma: no mutate end
-    # pragma: no mutate start -- a shortcut: where the rows are scaled, the same bits
+    # pragma: no mutate start -- a shortcut, same bits
     return norm2 if ((norm2 >= 2.0**-960) & (norm2 <= 2.0**960)).all() else None
     # pragma: no mutate end
 
@@ -179,7 +179,7 @@ def inverse(q: ArrayLike) -> FloatArray:
     array([ 0. ,  0. , -0.5,  0. ])
     """
     arr = _checks.quaternion(q)
-    # pragma: no mutate start -- a shortcut: the bits of the scaled rows below
+    # pragma: no mutate start -- a shortcut, same bits
     norm2 = _normal_norm2(arr)
     if norm2 is not None:  # q* / |q|^2 directly
         return (arr * _CONJUGATE + 0.0) / norm2[..., None]
@@ -605,7 +605,7 @@ def to_axis_angle(q: ArrayLike, degrees: bool = False) -> tuple[FloatArray, Floa
     safe = np.where(length > 0.0, length, 1.0)  # pragma: no mutate -- any nonzero divisor
     axis = np.where((length > 0.0)[..., None], u / safe[..., None], [1.0, 0.0, 0.0])
     # a subnormal |u| has lost bits: u scaled first
-    # pragma: no mutate start -- any bound above the subnormal range gives the same axis
+    # pragma: no mutate start -- any such bound, same axis
     tiny = (length > 0.0) & (length < 2.0**-1000)
     # pragma: no mutate end
     if tiny.any():

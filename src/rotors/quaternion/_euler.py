@@ -235,7 +235,7 @@ def from_euler(seq: str, angles: ArrayLike, degrees: bool = False) -> FloatArray
 
 def _lock_band(lock_atol: float) -> float:
     """Return ``lock_atol`` as a float, raising ValueError unless it is one number >= 0."""
-    # pragma: no mutate start -- a shortcut: the checks below return the same band
+    # pragma: no mutate start -- a shortcut, same band
     common = type(lock_atol) is float and 0.0 <= lock_atol < math.inf
     # pragma: no mutate end
     if common:  # the common case, at once
@@ -357,7 +357,7 @@ def to_euler(q: ArrayLike, seq: str, degrees: bool = False,
     # The angles do not depend on |q|: rows of a normal length are used as they are, the others
     # (zero, tiny, huge) scaled by a power of two first (exact), which names a zero q.
     if arr.ndim == 1:  # one quaternion: the same test on Python numbers
-        # pragma: no mutate start -- the bounds: a row scaled there gives the same bits
+        # pragma: no mutate start -- scaling bound, same bits
         odd = not 2.0**-200 <= sum(c * c for c in arr.tolist()) <= 2.0**200
         # pragma: no mutate end
         if odd:
@@ -366,7 +366,7 @@ def to_euler(q: ArrayLike, seq: str, degrees: bool = False,
         # pragma: no mutate start -- einsum takes any letter
         length2 = np.einsum("...i,...i->...", arr, arr)
         # pragma: no mutate end
-        # pragma: no mutate start -- the bounds: a row scaled there gives the same bits
+        # pragma: no mutate start -- scaling bound, same bits
         normal = (length2 >= 2.0**-200) & (length2 <= 2.0**200)
         # pragma: no mutate end
         if not normal.all():

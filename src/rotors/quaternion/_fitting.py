@@ -94,7 +94,7 @@ def _tamed(x: FloatArray, axes: tuple[int, ...]) -> FloatArray:
     underflow to zero (vectors near 1e-200) outside that range. Problems inside it keep
     their bits."""
     largest = np.max(np.abs(x), axis=axes, keepdims=True)
-    # pragma: no mutate start -- a shortcut: a problem scaled by a power of two, the same answer
+    # pragma: no mutate start -- a shortcut, same answer
     tame = np.all(((largest >= 2.0**-300) & (largest <= 2.0**300)) | (largest == 0.0))
     # pragma: no mutate end
     if tame:
@@ -238,17 +238,17 @@ def from_two_vectors(a: ArrayLike, b: ArrayLike) -> FloatArray:
     h, d = ua + ub, ua - ub  # |h| = 2 cos(theta / 2), |d| = 2 sin(theta / 2)
     cross = np.cross(ua, h)  # = a x b, without the cancellation of a x b near b = -a
     length = _checks.lengths(cross)
-    # pragma: no mutate start -- any divisor of a zero cross gives the zero axis
+    # pragma: no mutate start -- zero cross, any divisor
     axis = cross / np.where(length > 0.0, length, 1.0)[..., None]
     # pragma: no mutate end
     # No axis: b along a (a turn by 0, or by a rounding error), or exactly opposite to it.
-    # pragma: no mutate start -- |h| = 2, |d| = 0 or the reverse: never equal
+    # pragma: no mutate start -- |h| and |d| never equal
     opposite = (length == 0.0) & (_checks.lengths(h) < _checks.lengths(d))
     # pragma: no mutate end
     if opposite.any():
         side = ua[opposite]
         e = np.zeros_like(side)
-        # pragma: no mutate start -- side is 2-D; any length of e gives the same unit axis
+        # pragma: no mutate start -- 2-D; e normalised after
         e[np.arange(len(side)), np.argmin(np.abs(side), axis=-1)] = 1.0
         # pragma: no mutate end
         axis[opposite] = _checks.unit_rows(np.cross(side, e))

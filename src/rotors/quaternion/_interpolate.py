@@ -375,11 +375,11 @@ def _slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike, *, short: bool) -> FloatA
     are nearly opposite (:math:`\Omega` near :math:`\pi`).
     """
     formula = _cached_slerp_formula(short)
-    # pragma: no mutate start -- the lean path: the general one gives the same bits
+    # pragma: no mutate start -- lean path, same bits
     one_a, one_b = _checks.one_scaled_row(q0, 4), _checks.one_scaled_row(q1, 4)
     # pragma: no mutate end
     if one_a and one_b and isinstance(t, float) and math.isfinite(t):  # one element: lean
-        # pragma: no mutate start -- any width of an all-NaN result is refused alike
+        # pragma: no mutate start -- NaN result refused alike
         out, finite = _blocks.one(formula, 4, [*one_a[0], *one_b[0], float(t)])
         # pragma: no mutate end
         return out if finite else _beyond_float64(out)  # pragma: no mutate -- a shortcut, as below
@@ -390,7 +390,7 @@ def _slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike, *, short: bool) -> FloatA
     _checks.batch_shape(ends, tt.shape, names="q0, q1 and t")
     shape, rows = _blocks.broadcast_rows((a, b, tt[..., None]))  # (checked above)
     out, finite = _blocks.apply(formula, 4, rows)
-    # pragma: no mutate start -- a shortcut: _beyond_float64 returns out when it is finite
+    # pragma: no mutate start -- a shortcut, same result
     return (out if finite else _beyond_float64(out)).reshape(shape + (4,))
     # pragma: no mutate end
 

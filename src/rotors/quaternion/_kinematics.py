@@ -118,7 +118,7 @@ def _running_products(seq: FloatArray) -> FloatArray:
     """
     out = seq
     gap = 1
-    while gap < len(out):  # pragma: no mutate -- a last pass with gap = len(out) changes nothing
+    while gap < len(out):  # pragma: no mutate -- one more pass changes nothing
         out = np.concatenate([out[:gap], mul(out[:-gap], out[gap:])])
         gap *= 2
     return out / np.linalg.norm(out, axis=-1, keepdims=True)

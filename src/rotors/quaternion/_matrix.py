@@ -201,7 +201,7 @@ def _quaternion_of_matrix(r00: Any, r01: Any, r02: Any, r10: Any, r11: Any, r12:
     d0, d1 = 1.0 + trace, 1.0 + 2.0 * r00 - trace
     d2, d3 = 1.0 + 2.0 * r11 - trace, 1.0 + 2.0 * r22 - trace
     # Shepperd's row, the first of the largest diagonal entries (as np.argmax would choose)
-    # pragma: no mutate start -- at a tie either candidate is as accurate
+    # pragma: no mutate start -- ties: equally accurate
     first = (d0 >= d1) & (d0 >= d2) & (d0 >= d3)
     second = (d1 >= d2) & (d1 >= d3)
     third = d2 >= d3

@@ -147,7 +147,7 @@ def _poly_remainder(poly: sp.Expr, relations_basis: tuple[sp.Expr, ...],
                     gens: tuple[sp.Expr, ...]) -> sp.Expr | None:
     """(cached: the entries of a matrix share their denominators and, without angles, their
     relations)"""
-    # pragma: no mutate start -- only saves time (a denominator kept as it is is still right)
+    # pragma: no mutate start -- only saves time
     try:
         ring = PolyRing(gens, sp.QQ, lex)
         element = ring.from_expr(poly)
