@@ -432,11 +432,12 @@ def _normal_form(
 
 
 def _is_zero_modulo(expr: sp.Expr, relations: _Relations) -> bool:
-    """Whether ``expr`` (in the checker's variables) reduces to zero; what cannot be read is not."""
-    try:
-        return _remainder_of(expr, relations) == 0
-    except (sp.PolynomialError, sp.polys.polyerrors.GeneratorsError):
-        return False
+    """Whether ``expr`` (in the checker's variables) reduces to zero.
+
+    What the polynomial algebra cannot read raises, and :func:`_algebraically_zero` then answers
+    "not proved" for the whole identity.
+    """
+    return _remainder_of(expr, relations) == 0
 
 
 def _remainder_of(expr: sp.Expr, relations: _Relations) -> sp.Expr:
