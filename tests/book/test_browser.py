@@ -4,9 +4,10 @@ Playwright drives ``/usr/bin/chromium`` (never a downloaded browser) with a fres
 visit; every request that is not to the local test server is blocked and recorded. Each toc page
 is opened in the light theme (a first visit: nothing stored, the system prefers light), in the
 dark theme (the state the theme's switch stores: localStorage ``mode``/``theme`` = ``dark``) and
-at a phone's width (390 px), and a full-page screenshot of each is saved under the tests' output
-folder (or ``$ROTORS_SCREENSHOTS``), with ``page-weights.txt`` (bytes each page loads) and
-``screenshots.json`` (which file is which visit).
+at a phone's width (390 px). A screenshot of each visit's first screen is saved under the tests'
+output folder, with ``page-weights.txt`` (bytes each page loads) and ``screenshots.json`` (which
+file is which visit); ``ROTORS_SCREENSHOTS=<folder>`` saves full-page screenshots there instead,
+for reading the pages (a long page's full screenshot takes 3-6 s, as long as loading it).
 
 Each page's checks are one class (``TestPage...``, made below from ``PageChecks``), so that
 pytest-xdist's ``--dist loadscope`` hands whole pages to the workers: each worker has one
@@ -50,6 +51,7 @@ MODES = ["light", "dark"]
 PHONE = 390
 MAX_PAGE_BYTES = 5 * 2**20  # design.md: no page over 5 MB with its figures and animations,
 MAX_SCENE_PAGE_BYTES = 8 * 2**20  # or 8 MB where it shows a 3D scene (plotly.js counted once)
+FULL_PAGE = bool(os.environ.get("ROTORS_SCREENSHOTS"))
 
 
 def require_browser():
@@ -87,6 +89,13 @@ class Anchors(HTMLParser):
         if tag == "a" and a.get("name"):
             self.ids.add(a["name"])
 
+
+# Non-blank lines of the code cells a reader sees (a folded cell shows none).
+CODE_LINES = r"""() => [...(document.querySelector('article.bd-article') || document.body)
+    .querySelectorAll('div.cell_input pre')]
+    .filter(el => el.getBoundingClientRect().height > 0)
+    .map(el => el.innerText.split('\n').filter(l => l.trim()).length)
+    .reduce((sum, n) => sum + n, 0)"""
 
 # Runs in the page once it has loaded: waits for MathJax and the images, then measures.
 PROBE = r"""
@@ -242,11 +251,7 @@ async (phone) => {
       .sort((a, b) => a[0] - b[0]);
   const ar = article.getBoundingClientRect();
   const extent = [ar.top + y0, ar.bottom + y0];
-  // code: non-blank lines of the code cells a reader sees (a folded cell shows none)
-  const code_lines = [...article.querySelectorAll('div.cell_input pre')]
-      .filter(el => el.getBoundingClientRect().height > 0)
-      .map(el => el.innerText.split('\n').filter(l => l.trim()).length)
-      .reduce((sum, n) => sum + n, 0);
+  const code_lines = (""" + CODE_LINES + r""")();
   return {
     pictures, extent, code_lines,
     wide_tables, uncued_displays, search_buttons, scenes, wide_displays,
@@ -273,6 +278,9 @@ class Visit:
     failed: list[str] = field(default_factory=list)
     loaded: list[str] = field(default_factory=list)
     solution: dict = field(default_factory=dict)
+    figure_text: list = field(default_factory=list)  # phone visit: FIGURE_TEXT's findings
+    figure_slabs: dict = field(default_factory=dict)  # dark visit: figure_slabs(page)
+    caption_weights: list = field(default_factory=list)  # light desktop visit
 
 
 def open_solution(page) -> dict:
@@ -354,13 +362,34 @@ class Site:
             page = self.open(context, self.base + name + ".html", record)
             record.report = page.evaluate(PROBE, width <= PHONE)
             # a long page on a loaded machine takes longer than playwright's 30 s default
-            page.screenshot(path=str(shot), full_page=True, timeout=120000)
+            page.screenshot(path=str(shot), full_page=FULL_PAGE, timeout=120000)
+            # the figure checks read the same load (FigureChecks), so no page is loaded again
+            if name in FIGURE_PAGES and mode == "dark":
+                record.figure_slabs = figure_slabs(page)
+            elif name in FIGURE_PAGES and width <= PHONE:
+                record.figure_text = page.evaluate(FIGURE_TEXT, FIGURE_IMAGES)
+            elif name in FIGURE_PAGES:
+                record.caption_weights = page.evaluate(CAPTION_WEIGHTS)
             if mode == "light" and width > PHONE and page.locator("div.solution").count():
-                record.solution = open_solution(page)  # on this load: no page loaded again
+                record.solution = open_solution(page)
             record.blocked += context.blocked
             context.close()
             self.visits[key] = record
         return self.visits[key]
+
+    def visible_code_lines(self, name: str) -> int:
+        """The non-blank lines of code a reader sees on page ``name`` at 1280 px: the probe's
+        count, on a load without MathJax and plotly.js (which change no code cell's fold), so
+        that counting the ten chapters on one worker costs a few seconds, not ten full loads."""
+        if (name, "light", 1280) in self.visits:
+            return self.visits[name, "light", 1280].report["code_lines"]
+        context = self.context("light", 1280)
+        context.route(re.compile(r".*(mathjax|plotly)", re.I), lambda r: r.abort())
+        try:
+            page = self.open(context, self.base + name + ".html")
+            return page.evaluate(CODE_LINES)
+        finally:
+            context.close()
 
     def file_of(self, url: str) -> Path | None:
         """The file under the book for a URL of the local server (None for another origin)."""
@@ -582,16 +611,12 @@ class SolutionChecks:
 
 def page_class(name: str) -> type:
     """The checks of page ``name`` as a class of their own (one xdist scope: one worker)."""
-    bases = (PageChecks, SolutionChecks) if directives(source_of(name), "solution",
-                                                       "solution-start") else (PageChecks,)
+    solutions = directives(source_of(name), "solution", "solution-start")
+    bases = ((PageChecks,) + ((SolutionChecks,) if solutions else ())
+             + ((FigureChecks,) if name in FIGURE_PAGES else ())
+             + ((PictureChecks,) if name in PICTURE_PAGES else ()))
     cls = type("TestPage_" + re.sub(r"\W", "_", name), bases, {"__doc__": f"The page {name}."})
     return pytest.mark.parametrize("name", [name])(cls)
-
-
-for _name in PAGES:
-    _cls = page_class(_name)
-    globals()[_cls.__name__] = _cls
-del _name, _cls
 
 
 def title_of(site: Site, name: str) -> str:
@@ -680,20 +705,37 @@ def figure_pages() -> list[str]:
                                           flags=re.M)]
 
 
-@pytest.mark.parametrize("name", figure_pages())
-def test_figure_text_is_at_least_9_px_on_a_phone(site, name):
-    """At 390 px every static figure is drawn at the column's width or less, and its smallest
-    text, as rendered, is at least 9 CSS px high."""
-    context = site.context("light", PHONE)
-    try:
-        page = site.open(context, site.base + name + ".html")
-        figures = page.evaluate(FIGURE_TEXT, FIGURE_IMAGES)
-    finally:
-        context.close()
-    assert figures, "the page shows no static figure"
-    small = [f for f in figures if f["smallest_px"] is not None
-             and f["smallest_px"] < SMALLEST_FIGURE_TEXT_PX - 0.05]
-    assert small == [], f"text below {SMALLEST_FIGURE_TEXT_PX} px on a phone"
+FIGURE_PAGES = figure_pages()
+
+
+class FigureChecks:
+    """The checks of a page that shows a static figure, each on one of the page's visits."""
+
+    def test_figure_text_is_at_least_9_px_on_a_phone(self, site, name):
+        """At 390 px every static figure is drawn at the column's width or less, and its
+        smallest text, as rendered, is at least 9 CSS px high."""
+        figures = site.visit(name, "light", PHONE).figure_text
+        assert figures, "the page shows no static figure"
+        small = [f for f in figures if f["smallest_px"] is not None
+                 and f["smallest_px"] < SMALLEST_FIGURE_TEXT_PX - 0.05]
+        assert small == [], f"text below {SMALLEST_FIGURE_TEXT_PX} px on a phone"
+
+    def test_no_figure_sits_on_a_light_slab_in_the_dark_theme(self, site, name):
+        """In the dark theme each static figure, as the page draws it (its pixels sampled from
+        a screenshot of the image), is mostly dark: a light panel behind it, or a light face in
+        it, would make most of its pixels light."""
+        visit = site.visit(name, "dark")
+        assert visit.report["theme"] == "dark"
+        found = visit.figure_slabs
+        assert found["seen"] > 0
+        assert found["backgrounds"] <= {"rgba(0, 0, 0, 0)", "transparent"}, found["backgrounds"]
+        assert found["slabs"] == [], "figures whose pixels are mostly light in the dark theme"
+
+    def test_captions_and_their_math_share_one_weight(self, site, name):
+        """A caption's words are set in the body text's weight, as its inline math is."""
+        weights = site.visit(name).caption_weights
+        assert weights, "no captions"
+        assert all(words == math == "400" for words, math in weights), weights
 
 
 def light_fraction(png: bytes) -> float:
@@ -708,48 +750,28 @@ def light_fraction(png: bytes) -> float:
     return float(((linear @ [0.2126, 0.7152, 0.0722]) > 0.6).mean())
 
 
-@pytest.mark.parametrize("name", figure_pages())
-def test_no_figure_sits_on_a_light_slab_in_the_dark_theme(site, name):
-    """In the dark theme each static figure, as the page draws it (its pixels sampled from a
-    screenshot of the image), is mostly dark: a light panel behind it, or a light face in it,
-    would make most of its pixels light."""
-    context = site.context("dark", 1280)
-    slabs, seen = [], 0
-    try:
-        page = site.open(context, site.base + name + ".html")
-        assert page.evaluate("document.documentElement.dataset.theme") == "dark"
-        for image in page.locator(FIGURE_IMAGES).all():
-            if image.evaluate("img => !!img.closest('.rotors-player')"):
-                continue
-            image.scroll_into_view_if_needed()
-            image.evaluate("img => img.complete || new Promise(r => { img.onload = r; })")
-            share = light_fraction(image.screenshot())
-            seen += 1
-            if share > 0.08:
-                slabs.append((image.get_attribute("src")[-40:], round(share, 3)))
-            background = image.evaluate("img => getComputedStyle(img).backgroundColor")
-            assert background in ("rgba(0, 0, 0, 0)", "transparent"), background
-    finally:
-        context.close()
-    assert seen > 0
-    assert slabs == [], "figures whose pixels are mostly light in the dark theme"
+def figure_slabs(page) -> dict:
+    """On a page in the dark theme: how many static figures were seen, the background colours
+    behind them, and those (file, light share) whose pixels are mostly light."""
+    slabs, seen, backgrounds = [], 0, set()
+    for image in page.locator(FIGURE_IMAGES).all():
+        if image.evaluate("img => !!img.closest('.rotors-player')"):
+            continue
+        image.scroll_into_view_if_needed()
+        image.evaluate("img => img.complete || new Promise(r => { img.onload = r; })")
+        share = light_fraction(image.screenshot())
+        seen += 1
+        if share > 0.08:
+            slabs.append((image.get_attribute("src")[-40:], round(share, 3)))
+        backgrounds.add(image.evaluate("img => getComputedStyle(img).backgroundColor"))
+    return {"seen": seen, "slabs": slabs, "backgrounds": backgrounds}
 
 
-@pytest.mark.parametrize("name", [p for p in figure_pages() if p.startswith("chapters/")][:3])
-def test_captions_and_their_math_share_one_weight(site, name):
-    """A caption's words are set in the body text's weight, as its inline math is."""
-    context = site.context("light", 1280)
-    try:
-        page = site.open(context, site.base + name + ".html")
-        weights = page.evaluate("""() => [...document.querySelectorAll('figcaption')].map(c => {
-            const math = c.querySelector('mjx-container');
-            return [getComputedStyle(c.querySelector('p') || c).fontWeight,
-                    math ? getComputedStyle(math).fontWeight : '400'];
-        })""")
-    finally:
-        context.close()
-    assert weights, "no captions"
-    assert all(words == math == "400" for words, math in weights), weights
+CAPTION_WEIGHTS = """() => [...document.querySelectorAll('figcaption')].map(c => {
+    const math = c.querySelector('mjx-container');
+    return [getComputedStyle(c.querySelector('p') || c).fontWeight,
+            math ? getComputedStyle(math).fontWeight : '400'];
+})"""
 
 
 SCREEN = 900  # a desktop screen, the height of the 1280 x 900 viewport
@@ -776,22 +798,30 @@ def picture_stretches(report: dict) -> tuple[float, list[tuple[float, str]]]:
     return first, stretches
 
 
-@pytest.mark.parametrize("name", PICTURE_PAGES)
-def test_a_picture_every_four_screens(site, name):
-    """At 1280 x 900: the first figure, animation, scene or table within three screens, and
-    no stretch of more than four screens without one."""
-    first, stretches = picture_stretches(site.visit(name).report)
-    assert first <= 3.0, f"the first picture starts {first:.1f} screens down"
-    long = [f"{length:.1f} screens before {section}" for length, section in stretches
-            if length > 4.0]
-    assert long == []
+class PictureChecks:
+    """The check of a chapter: pictures at a reading pace."""
+
+    def test_a_picture_every_four_screens(self, site, name):
+        """At 1280 x 900: the first figure, animation, scene or table within three screens,
+        and no stretch of more than four screens without one."""
+        first, stretches = picture_stretches(site.visit(name).report)
+        assert first <= 3.0, f"the first picture starts {first:.1f} screens down"
+        long = [f"{length:.1f} screens before {section}" for length, section in stretches
+                if length > 4.0]
+        assert long == []
 
 
 def test_visible_code_is_at_most_half_of_what_it_was(site):
     """Non-blank lines of code a reader sees in the ten chapters at 1280 px (folded cells
     count nothing)."""
-    lines = {name: site.visit(name).report["code_lines"] for name in CHAPTERS}
+    lines = {name: site.visible_code_lines(name) for name in CHAPTERS}
     print("\nvisible code lines:", lines, "total", sum(lines.values()))
     assert len(lines) == 10
     assert sum(lines.values()) <= MAX_VISIBLE_CODE_LINES, lines
 
+
+# one class per page, each a scope of its own for pytest-xdist (see the module docstring)
+for _name in PAGES:
+    _cls = page_class(_name)
+    globals()[_cls.__name__] = _cls
+del _name, _cls
