@@ -502,10 +502,14 @@ def angle_between(p: ArrayLike, q: ArrayLike, degrees: bool = False) -> FloatArr
 
 def _angle_between_radians(p: ArrayLike, q: ArrayLike) -> FloatArray:
     """:func:`angle_between` in radians."""
+    # pragma: no mutate start -- lean path, same bits
     one_p, one_q = _checks.one_scaled_row(p, 4), _checks.one_scaled_row(q, 4)
+    # pragma: no mutate end
     if one_p and one_q:  # one pair: lean checks on Python floats, the same formula and bits
         (row_p, power_p), (row_q, power_q) = one_p, one_q
+        # pragma: no mutate start -- math never raises here: width unused
         return _blocks.one(_angle_between, 1, [*row_p, *row_q, _shift(power_q - power_p)])[0][0]
+        # pragma: no mutate end
     a, ea = _checks.nonzero_quaternion(p, "p")
     b, eb = _checks.nonzero_quaternion(q, "q")  # pragma: no mutate -- "q" is the default name
     _checks.batch_shape(a.shape[:-1], b.shape[:-1], names="p and q")
@@ -538,5 +542,7 @@ def _angle_between(sa: Any, xa: Any, ya: Any, za: Any, sb: Any, xb: Any, yb: Any
     big = 2.0**600  # where it underflows (exact), so that a tiny angle keeps every bit
     tiny = ops.sqrt((wx * big) * (wx * big) + (wy * big) * (wy * big)
                     + (wz * big) * (wz * big)) * 2.0**-600
+    # pragma: no mutate start -- both exact here
     w = ops.where(square < 2.0**-1000, tiny, ops.sqrt(square))
+    # pragma: no mutate end
     return (2.0 * ops.atan2(w, abs(dot)),)

@@ -153,7 +153,7 @@ class Radicals:
             return None
         ratio = sp.cancel(sp.expand(numerator * target_denominator)
                           / sp.expand(denominator * target_numerator))
-        return None if ratio.free_symbols else ratio
+        return None if ratio.free_symbols else ratio  # pragma: no mutate -- a sound rewrite too
 
     def _is_real(self, poly: sp.Expr) -> bool:
         """True if ``poly`` is a polynomial with rational coefficients in variables known to be
