@@ -64,6 +64,31 @@ def operations(x: object) -> _Operations:
     return _ON_NUMBERS if isinstance(x, float) else _ON_ARRAYS
 
 
+def length(ops: _Operations, *components: Any) -> Any:
+    r"""Return :math:`\sqrt{\sum_i c_i^2}` of ``components`` (of ``ops``' kind) in a formula.
+
+    Where the squares underflow (a length below about :math:`2^{-500}`, such as the vector
+    part of a tiny rotation), the components are scaled by :math:`2^{600}` first (exact), so
+    that a tiny length keeps every bit. Elsewhere the scaled squares may overflow to inf in the
+    branch not taken, as :func:`apply` allows (it ignores floating-point exceptions).
+
+    >>> from rotors import _blocks
+    >>> _blocks.length(_blocks.operations(1.0), 3.0e-200, 4.0e-200)
+    5e-200
+    >>> _blocks.length(_blocks.operations(1.0), 0.6, 0.0, 0.8)
+    1.0
+    """
+    big = 2.0**600
+    first, *rest = components
+    square, scaled = first * first, (first * big) * (first * big)
+    for c in rest:  # over the two or three components, never over elements
+        square = square + c * c
+        scaled = scaled + (c * big) * (c * big)
+    # pragma: no mutate start -- at the bound both are exact
+    return ops.where(square < 2.0**-1000, ops.sqrt(scaled) * 2.0**-600, ops.sqrt(square))
+    # pragma: no mutate end
+
+
 def broadcast_rows(arrays: tuple[FloatArray, ...],
                    names: str = "") -> tuple[tuple[int, ...], list[FloatArray]]:
     """Broadcast the leading axes of ``arrays`` together and flatten each to C-contiguous rows.

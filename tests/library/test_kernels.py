@@ -223,3 +223,22 @@ def test_apply_on_a_batch_leaves_inf_for_the_caller_without_a_warning():
         out, finite = _blocks.apply(lambda x: (1.0 / x,), 1, [np.array([[0.0], [2.0]])])
     assert not finite
     np.testing.assert_array_equal(out, [[np.inf], [0.5]])
+
+
+@pytest.mark.parametrize("exponent", [0, -100, -499, -500, -501, -520, -700, -1000, -1070])
+def test_length_is_correctly_rounded_at_every_scale_alone_and_in_a_batch(exponent):
+    """The formulas' length (the vector part of a tiny rotation, a tiny Euler middle angle)
+    against mpmath at 60 digits: correctly rounded (within half an ulp, plus the last bit of the
+    sum of squares) where the squares underflow as where they do not, on Python floats and on
+    arrays alike, to the bit."""
+    import mpmath
+
+    comps = rng.uniform(-1.0, 1.0, size=(40, 3)) * 2.0**exponent
+    numbers = [_blocks.length(_blocks.operations(1.0), *map(float, row)) for row in comps]
+    with np.errstate(over="ignore"):  # as under apply: the branch not taken may overflow
+        arrays = _blocks.length(_blocks.operations(comps), *comps.T)
+    np.testing.assert_array_equal(bits(np.array(numbers)), bits(arrays))
+    with mpmath.workdps(60):
+        exact = [float(mpmath.sqrt(sum(mpmath.mpf(float(c)) ** 2 for c in row))) for row in comps]
+    np.testing.assert_allclose(arrays, exact, rtol=2 * 2.0**-52, atol=0.0)
+    assert (arrays > 0.0).all()

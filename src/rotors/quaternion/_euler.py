@@ -246,18 +246,6 @@ def _lock_band(lock_atol: float) -> float:
     return float(band)
 
 
-def _length(ops: Any, a: Any, b: Any) -> Any:
-    r"""Return :math:`\sqrt{a^2 + b^2}` for the components of a quaternion of normal length; where
-    the squares underflow (a middle angle below about :math:`10^{-150}` rad), of ``a`` and ``b``
-    scaled by :math:`2^{600}` (exact), so that tiny angles keep every bit."""
-    big = 2.0**600
-    scaled = ops.sqrt((a * big) * (a * big) + (b * big) * (b * big)) * 2.0**-600
-    square = a * a + b * b
-    # pragma: no mutate start -- at the bound both are exact
-    return ops.where(square < 2.0**-1000, scaled, ops.sqrt(square))
-    # pragma: no mutate end
-
-
 def _wrap(ops: Any, angle: Any) -> Any:
     """Bring angles in [-2 pi, 2 pi] into [-pi, pi]."""
     return ops.where(angle > math.pi, angle - 2.0 * math.pi,
@@ -406,7 +394,7 @@ def _angles_formula(axes: tuple[int, ...], intrinsic: bool, band: float) -> _blo
             a, b, c, d = s, qi, qj, qk
         else:  # sqrt(2) q_j(pi/2) q: the proper sequence i, j, i
             a, b, c, d = s - qj, qi + eps * qk, qj + s, qk - eps * qi
-        outer, inner = _length(ops, a, b), _length(ops, c, d)
+        outer, inner = _blocks.length(ops, a, b), _blocks.length(ops, c, d)
         middle = 2.0 * ops.atan2(inner, outer)
         total, half_diff = ops.atan2(b, a), ops.atan2(eps * d, c)
         half_diff = ops.where(inner <= _SNAP * outer, zero * total, half_diff)

@@ -538,11 +538,5 @@ def _angle_between(sa: Any, xa: Any, ya: Any, za: Any, sb: Any, xb: Any, yb: Any
     sign = ops.where(dot < 0.0, -1.0, 1.0)  # pragma: no mutate -- at dot 0 either sign
     _, wx, wy, wz = _hamilton(*_conjugate(sa, xa, ya, za),
                               sb - sign * sa, xb - sign * xa, yb - sign * ya, zb - sign * za)
-    square = wx * wx + wy * wy + wz * wz  # |vec(p* (q -+ p))|^2, by components scaled by 2**600
-    big = 2.0**600  # where it underflows (exact), so that a tiny angle keeps every bit
-    tiny = ops.sqrt((wx * big) * (wx * big) + (wy * big) * (wy * big)
-                    + (wz * big) * (wz * big)) * 2.0**-600
-    # pragma: no mutate start -- both exact here
-    w = ops.where(square < 2.0**-1000, tiny, ops.sqrt(square))
-    # pragma: no mutate end
+    w = _blocks.length(ops, wx, wy, wz)  # |vec(p* (q -+ p))|, every bit kept for a tiny angle
     return (2.0 * ops.atan2(w, abs(dot)),)
