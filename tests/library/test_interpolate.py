@@ -282,6 +282,21 @@ def test_angle_between_within_4_ulp_from_1e_12_to_pi():
     assert worst <= 4
 
 
+@pytest.mark.parametrize("scale", [0.25, 0.5, 2.0, 4.0, 8.0, 2.0**40])
+def test_angle_between_within_4_ulp_when_one_side_is_scaled(scale):
+    """Scaling q by a power of two changes the exponents of its rows, never the angle: within
+    4 ulp from 1e-12 to 3, for one pair and in a batch alike (where q's largest component is a
+    power of two or more above p's, no factor may be applied to q's row)."""
+    p = qt.from_axis_angle([1.0, 2.0, 2.0], 0.8)
+    angles = [1e-12, 1e-9, 1e-6, 0.1, 3.0]
+    qs = np.array([scale * qt.mul(p, qt.from_axis_angle(axis, a)) for axis in AXES for a in angles])
+    batch = qt.angle_between(np.broadcast_to(p, qs.shape), qs)
+    for q, got in zip(qs, batch):
+        ref = oracles.rotation_angle(p, q)
+        assert oracles.ulps(abs(mpmath.mpf(float(got)) - ref), ref) <= 4, (scale, q)
+        assert qt.angle_between(p, q) == got
+
+
 def test_angle_between_of_exact_quarter_turns():
     for k in range(5):
         q = qt.from_axis_angle([0.0, 1.0, 0.0], k * math.pi / 2)

@@ -506,32 +506,26 @@ def _angle_between_radians(p: ArrayLike, q: ArrayLike) -> FloatArray:
     one_p, one_q = _checks.one_scaled_row(p, 4), _checks.one_scaled_row(q, 4)
     # pragma: no mutate end
     if one_p and one_q:  # one pair: lean checks on Python floats, the same formula and bits
-        (row_p, power_p), (row_q, power_q) = one_p, one_q
         # pragma: no mutate start -- math never raises here: width unused
-        return _blocks.one(_angle_between, 1, [*row_p, *row_q, _shift(power_q - power_p)])[0][0]
+        return _blocks.one(_angle_between, 1, [*one_p[0], *one_q[0]])[0][0]
         # pragma: no mutate end
-    a, ea = _checks.nonzero_quaternion(p, "p")
-    b, eb = _checks.nonzero_quaternion(q, "q")  # pragma: no mutate -- "q" is the default name
+    a, _ = _checks.nonzero_quaternion(p, "p")
+    b, _ = _checks.nonzero_quaternion(q, "q")  # pragma: no mutate -- "q" is the default name
     _checks.batch_shape(a.shape[:-1], b.shape[:-1], names="p and q")
-    shift = eb - ea
-    # (the exponent clipped first: 2**shift itself overflows for a subnormal p and a unit q)
-    factor = np.where(np.abs(shift) <= 1, np.ldexp(1.0, np.clip(shift, -1, 1)), 1.0)
-    shape, rows = _blocks.broadcast_rows((a, b, factor[..., None]))  # (checked above)
+    shape, rows = _blocks.broadcast_rows((a, b))  # (checked above)
     return _blocks.apply(_angle_between, 1, rows)[0].reshape(shape)[()]
 
 
-def _shift(power: int) -> float:
-    """The factor that gives q the scale of p where their scales are within a factor 2."""
-    return 2.0**power if abs(power) <= 1 else 1.0
-
-
-def _angle_between(sa: Any, xa: Any, ya: Any, za: Any, sb: Any, xb: Any, yb: Any, zb: Any,
-                   factor: Any) -> tuple[Any]:
+def _angle_between(sa: Any, xa: Any, ya: Any, za: Any,
+                   sb: Any, xb: Any, yb: Any, zb: Any) -> tuple[Any]:
     """The angle between the rotations of scaled rows p and q, as a formula of components (see
-    :mod:`rotors._blocks`); ``factor`` is a power of two applied to q (exact)."""
+    :mod:`rotors._blocks`)."""
     ops = _blocks.operations(sa)
-    # One scale for both rows where their scales are within a factor 2 (unit p and q whose
-    # largest components straddle a power of two), so that q - p stays exact and small.
+    # The angle does not depend on the lengths. Rows of nearly equal rotations are nearly
+    # proportional, by about 1, 2 or 1/2 (each row's largest component is in [0.5, 1)): q's row
+    # is brought to p's scale (times 2 or 1/2, exact), so that q - p is exact and small.
+    na, nb = sa * sa + xa * xa + ya * ya + za * za, sb * sb + xb * xb + yb * yb + zb * zb
+    factor = ops.where(nb + nb < na, 2.0, ops.where(nb > na + na, 0.5, 1.0))
     sb, xb, yb, zb = sb * factor, xb * factor, yb * factor, zb * factor
     dot = sa * sb + xa * xb + ya * yb + za * zb
     # q -+ p: exact for nearly equal rotations
