@@ -442,6 +442,30 @@ def test_exp_of_a_real_quaternion_near_the_float_limit_is_real(s):
     np.testing.assert_array_equal(batch, [out, out])
 
 
+def test_exp_returns_large_finite_rows_whose_sum_overflows():
+    """e^[709.7, u] with |u| = pi/3 along (1, 1, 1): each component is e^s / 2 (about 8e307),
+    finite, but the four add up beyond float64: the rows are returned as they are, alone and
+    in a batch, within 4 ulp of mpmath."""
+    theta = math.pi / 3
+    q = [709.7, *[theta / math.sqrt(3.0)] * 3]
+    with mpmath.workdps(40):
+        e = mpmath.exp(mpmath.mpf(709.7))
+        u = mpmath.sqrt(3 * mpmath.mpf(q[1]) ** 2)
+        ref = [float(e * mpmath.cos(u)), *[float(e * mpmath.sin(u) * mpmath.mpf(q[1]) / u)] * 3]
+    for out in (qt.exp(q), *qt.exp([q, q, [0.0, 0.0, 0.0, 0.0]])[:2]):
+        assert np.isfinite(out).all() and sum(map(float, out)) == math.inf
+        np.testing.assert_allclose(out, ref, rtol=4 * EPS, atol=0.0)
+
+
+def test_exp_of_a_batch_row_overflowing_to_opposite_infinities_is_refused_with_the_reason():
+    """e^[710, u] with |u| near 2 would be [-inf, inf, inf, inf] (cos < 0 < sin): a ValueError
+    that says so, in a batch as alone (the row's sum, inf - inf, is no warning)."""
+    row = [710.0, 2.0, 1e-3, 1e-3]
+    for q in (row, [[0.0, 0.0, 0.0, 0.0], row]):
+        with pytest.raises(ValueError, match=r"exp\(q\) overflows"):
+            qt.exp(q)
+
+
 def _relative_error(p, q):
     got = qt.angle_between(p, q)
     ref = oracles.rotation_angle(p, q)  # the angle between the exact directions of the given p, q

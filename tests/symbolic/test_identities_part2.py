@@ -294,6 +294,25 @@ def test_a_root_with_a_denominator_gets_a_groebner_basis(monkeypatch):
     assert not is_identity(root * (1 + x), root + x * root + TINY * root)
 
 
+def test_relations_whose_leading_terms_are_coprime_are_their_own_basis(monkeypatch):
+    """Leading terms x^2, y^2, z^3 (lex, x > y > z) share no variable, pairwise: by Buchberger's
+    first criterion the relations are already a Gröbner basis, returned as they are, uncomputed;
+    one shared variable (x y and y^2) computes the basis."""
+    from rotors.symbolic import _relations
+
+    z = sp.Symbol("z", real=True)
+    calls = []
+    original = _relations.sp.groebner
+    monkeypatch.setattr(_relations.sp, "groebner", lambda *a, **kw: calls.append(a) or original(*a, **kw))
+    _relations._groebner.cache_clear()
+    coprime = (x**2 + y - 1, y**2 - 2, z**3 - 2)
+    assert _relations._groebner(coprime, (x, y, z)) is coprime
+    assert calls == []
+    sharing = (x * y - 1, y**2 - 1, z**3 - 2)
+    assert set(_relations._groebner(sharing, (x, y, z))) != set(sharing)
+    assert len(calls) == 1
+
+
 def test_a_nonscalar_assumption_is_refused():
     with pytest.raises(ValueError, match="each entry of nonnegative must be a scalar"):
         is_identity(x, x, nonnegative=[sp.Matrix([x, y])])

@@ -358,10 +358,14 @@ def to_euler(q: ArrayLike, seq: str, degrees: bool = False,
         normal = (length2 >= 2.0**-200) & (length2 <= 2.0**200)
         # pragma: no mutate end
         if not normal.all():
+            # pragma: no mutate start -- scaling every row: same bits
             arr = np.where(normal[..., None], arr, _checks.nonzero_quaternion(arr)[0])
+            # pragma: no mutate end
     rows = _checks.canonical_rows(arr)  # q and -q: the same bits
     shape = rows.shape[:-1]
+    # pragma: no mutate start -- any negative size means the rest
     out, _ = _blocks.apply(_cached_angles_formula(axes, intrinsic, band), 4, [rows.reshape(-1, 4)])
+    # pragma: no mutate end
     if out[:, 3].any():
         warnings.warn(
             f"gimbal lock in to_euler(q, {seq!r}): the middle angle is within "

@@ -105,11 +105,13 @@ class Relations:
 
 def _groebner(polys: tuple[sp.Expr, ...], gens: tuple[sp.Expr, ...]) -> tuple[sp.Expr, ...]:
     """A Gröbner basis of ``polys``: themselves if their leading terms are pairwise coprime."""
+    # pragma: no mutate start -- lex is the default order
     leads = [sp.Poly(p, *gens).monoms(order="lex")[0] for p in polys]
+    # pragma: no mutate end
     if all(not any(x and y for x, y in zip(m, n)) for i,
            m in enumerate(leads) for n in leads[i + 1:]):
         return polys  # Buchberger's first criterion: every S-polynomial reduces to zero
-    return tuple(sp.groebner(polys, *gens, order="lex").exprs)
+    return tuple(sp.groebner(polys, *gens, order="lex").exprs)  # pragma: no mutate -- lex: default
 
 
 # cached around the plain function (mutmut mutates only undecorated ones)

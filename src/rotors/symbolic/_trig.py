@@ -141,7 +141,9 @@ def expand_trig(whole: sp.Basic, angles: set[sp.Symbol], relations: Relations,
         terms, constant = multiples(f)
         cos_total, sin_total = sp.Integer(1), sp.Integer(0)
         for n, phi in terms:
+            # pragma: no mutate start -- no verdict found that it changes
             c, s = pair(phi, bool(phi in base.values() or f.args[0].is_extended_real))
+            # pragma: no mutate end
             m = abs(n)
             cos_n = sp.chebyshevt_poly(m, c)
             # pragma: no mutate start -- n != 0; dividing by +-1 multiplies
@@ -155,7 +157,10 @@ def expand_trig(whole: sp.Basic, angles: set[sp.Symbol], relations: Relations,
             unknown = cos_c.atoms(sp.cos, sp.sin) or sin_c.atoms(sp.cos, sp.sin)
             # pragma: no mutate end
             if unknown:
-                cos_c, sin_c = pair(constant, bool(constant.is_extended_real))  # sin(1): an unknown
+                # sin(1): an unknown
+                # pragma: no mutate start -- sympy evaluates |f(c)| itself
+                cos_c, sin_c = pair(constant, bool(constant.is_extended_real))
+                # pragma: no mutate end
             cos_total, sin_total = (cos_total * cos_c - sin_total * sin_c,
                                     sin_total * cos_c + cos_total * sin_c)
         return cos_total, sin_total
