@@ -512,3 +512,40 @@ def test_a_nan_in_a_batch_is_named_by_its_index(call, message):
         return arr
     with pytest.raises(ValueError, match=f"^{message}$"):
         call(bad)
+
+
+# --- the lean path of one call: one_scaled_row -------------------------------------------------
+
+
+LEAN = [np.array([0.3, -0.5, 0.1, 0.8]), np.array([1.0, 0.0, 0.0, 0.0]),
+        np.array([0.0, -0.0, 2.0**-900, 0.0]), np.array([3e200, 1e200, 0.0, -2e200])]
+DECLINED = [[0.3, -0.5, 0.1, 0.8], np.array([0.3, -0.5, 0.1, 0.8], dtype=np.float32),
+            np.array([[0.3, -0.5, 0.1, 0.8]]), np.array([0.3, -0.5, 0.1]),
+            np.zeros(4), np.array([np.nan, 0.0, 0.0, 1.0]), np.array([np.inf, 0.0, 0.0, 1.0]),
+            np.array([1.7e308, 1.7e308, 0.0, 0.0]), np.array([2.0**-1060, 0.0, 0.0, 0.0])]
+
+
+@pytest.mark.parametrize("q", LEAN, ids=str)
+def test_one_float64_quaternion_of_normal_scale_takes_the_lean_path(q, monkeypatch):
+    """slerp and angle_between of one such pair read it as Python floats: the array checks
+    are never called, and the result has the bits the array path gives."""
+    p = np.array([0.6, 0.0, 0.8, 0.0])
+    expected = (qt.slerp(q, p, 0.3), qt.angle_between(q, p), qt.angle_between(p, q))
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("the general path ran")
+
+    monkeypatch.setattr(_checks, "nonzero_rows", refuse)
+    row, power = _checks.one_scaled_row(q, 4)
+    assert 0.5 <= max(map(abs, row)) < 1.0 and [c * 2.0**power for c in row] == q.tolist()
+    got = (qt.slerp(q, p, 0.3), qt.angle_between(q, p), qt.angle_between(p, q))
+    np.testing.assert_array_equal(got[0], expected[0])
+    assert got[1:] == expected[1:]
+
+
+@pytest.mark.parametrize("q", DECLINED, ids=lambda q: repr(q)[:40])
+def test_anything_else_is_left_to_the_general_path(q):
+    """A list, another dtype, a batch, a wrong width, a zero row, NaN, inf, a row whose sum
+    overflows or whose scale is subnormal: None, for the general path to convert, check and
+    report."""
+    assert _checks.one_scaled_row(q, 4) is None
