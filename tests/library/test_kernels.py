@@ -242,3 +242,30 @@ def test_length_is_correctly_rounded_at_every_scale_alone_and_in_a_batch(exponen
         exact = [float(mpmath.sqrt(sum(mpmath.mpf(float(c)) ** 2 for c in row))) for row in comps]
     np.testing.assert_allclose(arrays, exact, rtol=2 * 2.0**-52, atol=0.0)
     assert (arrays > 0.0).all()
+
+
+@pytest.mark.parametrize("n", [1, _blocks.BLOCK_ROWS, 2 * _blocks.BLOCK_ROWS + 5])
+def test_kernel_rows_runs_consecutive_blocks_and_trusts_a_certain_kernel(n):
+    """A preallocating kernel (to_matrix's) sees each row once, in order, in blocks of at most
+    BLOCK_ROWS rows, writing into one reused buffer. A block the kernel calls certain is finite
+    unchecked; any other block is finite only if its sum is (large finite entries whose sum
+    overflows read as 'look at the entries', for the caller)."""
+    seen: list[np.ndarray] = []
+
+    def kernel(certain, value):
+        def run(buffer, scratch, x):
+            seen.append(np.array(x))
+            buffer[0] = x
+            buffer[1:] = value
+            return certain
+        return run
+
+    rows = [np.arange(float(n)).reshape(n, 1)]
+    out, finite = _algebra._kernel_rows(kernel(False, 1.0), 3, rows)
+    sizes = [len(block) for block in seen]
+    assert sizes == [min(_blocks.BLOCK_ROWS, n - start) for start in range(0, n, _blocks.BLOCK_ROWS)]
+    np.testing.assert_array_equal(np.concatenate(seen), rows[0][:, 0])
+    np.testing.assert_array_equal(out, np.stack([rows[0][:, 0], np.ones(n), np.ones(n)], axis=1))
+    assert finite
+    assert _algebra._kernel_rows(kernel(True, 1e308), 3, rows)[1]  # 2e308 and more: inf
+    assert not _algebra._kernel_rows(kernel(False, 1e308), 3, rows)[1]
