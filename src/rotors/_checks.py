@@ -328,11 +328,15 @@ def canonical_rows(q: FloatArray) -> FloatArray:
 def lengths(v: FloatArray) -> FloatArray:
     """Row lengths of finite ``v``: one sum of squares, redone by :func:`row_norm` only for
     the rows whose squares underflow or overflow (lengths below 2**-480 or above 2**480)."""
-    n2 = np.einsum("...i,...i->...", v, v)
-    if v.ndim == 1 and 2.0**-960 <= n2 <= 2.0**960:  # one row, no under- or overflow
+    n2 = np.einsum("...i,...i->...", v, v)  # pragma: no mutate -- einsum letters
+    # (either way of every bound gives the same bits: see tests/mutation_notes.md)
+    # pragma: no mutate start -- a shortcut: the general path is the same
+    shortcut = v.ndim == 1 and 2.0**-960 <= n2 <= 2.0**960  # one row, no under- or overflow
+    # pragma: no mutate end
+    if shortcut:
         return np.sqrt(n2)
     length = np.asarray(np.sqrt(n2))  # an array also for one row, to be patched below
-    odd = (n2 < 2.0**-960) | (n2 > 2.0**960)
+    odd = (n2 < 2.0**-960) | (n2 > 2.0**960)  # pragma: no mutate -- both ways exact here
     if odd.any():
         length[odd] = row_norm(v[odd])
     return length
