@@ -181,7 +181,9 @@ def _largest(arr: FloatArray) -> FloatArray:
     than three or four element-wise maxima (66 ms against 11 ms for 10^6 quaternions).
     """
     if arr.ndim == 1:  # one row (finite): a Python maximum, no array passes
+        # pragma: no mutate start -- cast does nothing at run time
         return cast(FloatArray, np.float64(max(map(abs, arr.tolist()))))
+        # pragma: no mutate end
     columns = np.moveaxis(arr, -1, 0)
     largest = np.abs(columns[0])
     for column in columns[1:]:

@@ -494,6 +494,7 @@ def test_every_memory_layout_gives_the_bits_of_c_order(name, call, width):
 
 @pytest.mark.parametrize("call, message", [
     (lambda bad: qt.mul(bad(4, (5,), 3), np.ones(4)), r"p contains NaN or infinity \(first at p\[3\]\)"),
+    (lambda bad: qt.mul(np.ones((5, 4)), bad(4, (5,), 1)), r"q contains NaN or infinity \(first at q\[1\]\)"),
     (lambda bad: qt.rotate(np.array([1.0, 0, 0, 0]), bad(3, (5,), 2)),
      r"v contains NaN or infinity \(first at v\[2\]\)"),
     (lambda bad: qt.rotate(bad(4, (2, 3), 4), np.ones(3)), r"q contains NaN or infinity \(first at q\[1, 1\]\)"),

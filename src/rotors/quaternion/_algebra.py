@@ -261,7 +261,9 @@ def _evaluate(formula: _blocks.Formula, width: int, q: FloatArray, v: FloatArray
     if v is None:
         again = _blocks.apply(formula, width, [q_mantissa])[0]
     else:
+        # pragma: no mutate start -- _named names it again, by index
         v_mantissa, v_exponent = _checks.row_scaled(_checks.require_finite(v[bad], "v"))
+        # pragma: no mutate end
         with np.errstate(over="ignore"):  # an overflow is reported just below
             again = np.ldexp(_blocks.apply(formula, width, [q_mantissa, v_mantissa])[0],
                              v_exponent[:, None])

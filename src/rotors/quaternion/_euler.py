@@ -93,7 +93,9 @@ def _sequence(seq: str, sizes: tuple[int, ...] = (3,)) -> tuple[tuple[int, ...],
     ``sizes`` are the numbers of letters allowed: three for :func:`to_euler`, one to three for
     :func:`from_euler`.
     """
-    if type(seq) is str:  # the few valid strings are parsed once (a single call's largest cost)
+    # the few valid strings are parsed once (a single call's largest cost)
+    cacheable = type(seq) is str  # pragma: no mutate -- a cache: the same result
+    if cacheable:
         return _parsed(seq, sizes)
     return _parse(seq, sizes)
 
