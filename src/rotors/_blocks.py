@@ -130,7 +130,8 @@ def one(formula: Formula, width: int, scalars: list[float]) -> tuple[FloatArray,
         result = formula(*scalars)
     except (ZeroDivisionError, OverflowError, ValueError):
         result = (np.nan,) * width
-    return np.array(result, dtype=np.float64), sum(result) * 0.0 == 0.0  # False: NaN or inf
+    values = np.array(result, dtype=np.float64)  # pragma: no mutate -- the formulas give floats
+    return values, sum(result) * 0.0 == 0.0  # False: NaN or inf
 
 
 def apply(formula: Formula, width: int, rows: list[FloatArray]) -> tuple[FloatArray, bool]:

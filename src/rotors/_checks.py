@@ -128,7 +128,10 @@ def require_finite(arr: _Array, name: str, element_ndim: int = 0) -> _Array:
 
 def finite(x: ArrayLike, name: str, *, dtype: type = np.float64) -> NDArray[Any]:
     """Return ``x`` as a finite array of ``dtype``, raising ValueError otherwise."""
-    if type(x) is float and dtype is np.float64 and math.isfinite(x):  # one number: lean
+    # pragma: no mutate start -- lean path, same array
+    lean = type(x) is float and dtype is np.float64 and math.isfinite(x)  # one number
+    # pragma: no mutate end
+    if lean:
         return np.asarray(x)
     return require_finite(numeric(x, name, dtype=dtype), name)
 
@@ -195,7 +198,7 @@ def _scaled(arr: FloatArray, largest: FloatArray | float) -> tuple[FloatArray, I
     """Return :func:`row_scaled` of ``arr``, given the largest absolute component of each row."""
     if arr.ndim == 1:  # one row: the same scaling by a power of two, without array reductions
         power = math.frexp(float(largest))[1]
-        if -1000 < power < 1000:
+        if -1000 < power < 1000:  # pragma: no mutate -- both paths round alike
             return arr * 2.0**-power, np.array(power, dtype=np.intc)
     _, exponent = np.frexp(largest)
     # pragma: no mutate start -- both paths round alike
@@ -312,8 +315,8 @@ def canonical_rows(q: FloatArray) -> FloatArray:
     has its first nonzero component positive (no negative zeros): the sign rule of
     :func:`rotors.quaternion.canonical`, in two passes where the scalar part decides."""
     if q.ndim == 1:  # one quaternion: the same rule on Python numbers
-        first = next((c for c in q.tolist() if c != 0.0), 0.0)
-        return (-q if first < 0.0 else q) + 0.0
+        first = next((c for c in q.tolist() if c != 0.0), 0.0)  # pragma: no mutate -- zero row
+        return (-q if first < 0.0 else q) + 0.0  # pragma: no mutate -- zero row: -q + 0 = q + 0
     s = q[..., 0]
     # an array also for one quaternion, to be patched below
     flip = np.asarray(s < 0.0)  # pragma: no mutate -- rows with s == 0 are decided below
