@@ -90,7 +90,8 @@ def length(ops: _Operations, *components: Any) -> Any:
 
 
 def broadcast_rows(arrays: tuple[FloatArray, ...],
-                   names: str = "") -> tuple[tuple[int, ...], list[FloatArray]]:
+                   names: str = ""  # pragma: no mutate -- one array, or shapes checked first
+                   ) -> tuple[tuple[int, ...], list[FloatArray]]:
     """Broadcast the leading axes of ``arrays`` together and flatten each to C-contiguous rows.
 
     ``names`` names the arrays in the message when their shapes do not broadcast (so one
@@ -100,7 +101,7 @@ def broadcast_rows(arrays: tuple[FloatArray, ...],
     (a view of the input when it already has the full shape and is contiguous, else a copy).
     """
     if all(a.ndim == 1 for a in arrays):  # one element of each: one row, no broadcasting
-        return (), [a.reshape(1, -1) for a in arrays]
+        return (), [a.reshape(1, -1) for a in arrays]  # pragma: no mutate -- -2 is -1 too
     shapes = [a.shape[:-1] for a in arrays]
     # the common case: no broadcasting
     # pragma: no mutate start -- a shortcut: same rows either way

@@ -82,7 +82,8 @@ def numeric(x: ArrayLike, name: str, *, dtype: type = np.float64) -> NDArray[Any
     """
     raw = as_array(x, name)
     is_complex = np.dtype(dtype).kind == "c"
-    if raw.dtype.kind not in ("iufc" if is_complex else "iuf"):
+    kinds = "iufc" if is_complex else "iuf"  # pragma: no mutate -- no dtype kind is "X"
+    if raw.dtype.kind not in kinds:
         what = "numbers" if is_complex else "real numbers"
         raise ValueError(f"{name} must be {what}, got {describe(x, raw)}")
     return raw.astype(dtype, copy=False)

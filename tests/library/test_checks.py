@@ -251,6 +251,11 @@ def test_row_scaled_splits_rows_by_powers_of_two():
     assert mantissa.shape == arr.shape and exponent.shape == (4,)
     empty_m, empty_e = _checks.row_scaled(np.empty((0, 4)))
     assert empty_m.shape == (0, 4) and empty_e.shape == (0,)
+    # one row (its own path, on Python numbers): the same split, the exponent of the same dtype
+    for row, m, e in zip(arr, mantissa, exponent):
+        one_m, one_e = _checks.row_scaled(row)
+        np.testing.assert_array_equal(one_m, m)
+        assert one_e == e and one_e.shape == () and one_e.dtype == exponent.dtype
 
 
 @pytest.mark.parametrize("scale", [1e-300, 1e-160, 1.0, 1e160, 1e300])
@@ -268,6 +273,8 @@ def test_unit_rows_and_unit_axis():
 def test_batch_shape_broadcasts_leading_shapes():
     assert _checks.batch_shape((2, 1), (3,), (), names="x") == (2, 3)
     assert _checks.batch_shape((0,), (1,), names="x") == (0,)
+    assert _checks.batch_shape((4, 2), names="x") == (4, 2)  # one shape: itself
+    assert _checks.batch_shape((4, 2), (4, 2), names="x") == (4, 2)
 
 
 def test_complex_numbers_stay_complex_where_asked_for():
