@@ -85,8 +85,10 @@ def numeric(x: ArrayLike, name: str, *, dtype: type = np.float64) -> NDArray[Any
     kinds = "iufc" if is_complex else "iuf"  # pragma: no mutate -- no dtype kind is "X"
     if raw.dtype.kind not in kinds:
         what = "numbers" if is_complex else "real numbers"
+        # pragma: no mutate start -- describe(x) converts x alike
         raise ValueError(f"{name} must be {what}, got {describe(x, raw)}")
-    return raw.astype(dtype, copy=False)
+        # pragma: no mutate end
+    return raw.astype(dtype, copy=False)  # pragma: no mutate -- copy=None is copy=False here
 
 
 def element(name: str, bad: NDArray[Any]) -> str:
@@ -144,8 +146,11 @@ def trailing(x: ArrayLike, width: int, name: str, *, check_finite: bool = True) 
     input entry into the result) pass ``check_finite=False`` and check the result instead: one
     pass over memory instead of two. They report the input's fault, if it is one, afterwards.
     """
-    if (type(x) is np.ndarray and x.shape == (width,) and x.dtype == np.float64
-            and x.strides == (8,)):
+    # pragma: no mutate start -- lean path, same array
+    lean = (type(x) is np.ndarray and x.shape == (width,) and x.dtype == np.float64
+            and x.strides == (8,))
+    # pragma: no mutate end
+    if lean and isinstance(x, np.ndarray):  # (isinstance: for the type checker)
         # The lean path of a single element: the checks below, minus the conversions.
         if not check_finite or all(map(math.isfinite, x.tolist())):
             return x
