@@ -152,7 +152,10 @@ def trailing(x: ArrayLike, width: int, name: str, *, check_finite: bool = True) 
     # pragma: no mutate end
     if lean and isinstance(x, np.ndarray):  # (isinstance: for the type checker)
         # The lean path of a single element: the checks below, minus the conversions.
-        if not check_finite or all(map(math.isfinite, x.tolist())):
+        # pragma: no mutate start -- the general path gives the same
+        done = not check_finite or all(map(math.isfinite, x.tolist()))
+        # pragma: no mutate end
+        if done:
             return x
     arr = numeric(x, name)
     if arr.ndim == 0 or arr.shape[-1] != width:

@@ -557,3 +557,14 @@ def test_anything_else_is_left_to_the_general_path(q):
     overflows or whose scale is subnormal: None, for the general path to convert, check and
     report."""
     assert _checks.one_scaled_row(q, 4) is None
+
+
+@pytest.mark.parametrize("x", [np.array([np.nan, 0.0, 0.0, 1.0]), [[1.0, 0, 0, 0], [np.inf, 0, 0, 0]]],
+                         ids=["one row", "a batch"])
+def test_trailing_leaves_non_finite_entries_to_the_caller_when_asked(x):
+    """check_finite=False: the shape is checked, NaN and inf are not (the caller checks its
+    result instead); by default they are refused."""
+    out = _checks.trailing(x, 4, "q", check_finite=False)
+    assert out.shape == np.shape(x) and not np.isfinite(out).all()
+    with pytest.raises(ValueError, match="^q contains NaN or infinity"):
+        _checks.trailing(x, 4, "q")
