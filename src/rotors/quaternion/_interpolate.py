@@ -525,7 +525,9 @@ def _angle_between(sa: Any, xa: Any, ya: Any, za: Any,
     # proportional, by about 1, 2 or 1/2 (each row's largest component is in [0.5, 1)): q's row
     # is brought to p's scale (times 2 or 1/2, exact), so that q - p is exact and small.
     na, nb = sa * sa + xa * xa + ya * ya + za * za, sb * sb + xb * xb + yb * yb + zb * zb
+    # pragma: no mutate start -- at a tie either scale serves
     factor = ops.where(nb + nb < na, 2.0, ops.where(nb > na + na, 0.5, 1.0))
+    # pragma: no mutate end
     sb, xb, yb, zb = sb * factor, xb * factor, yb * factor, zb * factor
     dot = sa * sb + xa * xb + ya * yb + za * zb
     # q -+ p: exact for nearly equal rotations
